@@ -192,6 +192,8 @@ def test_present_relative_motion_matches_table3_with_the_papers_speed_term_setti
     paper = _run(u_dphi_dx="radiation")["relative_motion"].values
     error = np.abs(paper - published)
     assert np.all(error[consistent] <= 0.02 + 0.01 * np.abs(published[consistent])), error
+    # on these uniform sections the explicit x-factors carry the whole term: "explicit" is the same
+    assert np.allclose(_run(u_dphi_dx="explicit")["relative_motion"].values, paper, rtol=1e-12, atol=1e-12)
     # neither the strip-theory elevation nor the consistent one (U d/dx on every potential) does
     for other in (False, True):
         miss = np.abs(_run(u_dphi_dx=other)["relative_motion"].values - published)

@@ -203,7 +203,7 @@ def stations_needed(x_stations, points, length: float, u_dphi_dx=False) -> np.nd
     names, xyz = points_array(points)
     H = _interpolation_matrix(np.asarray(x_stations, dtype=float), xyz[:, 0], names, length)
     used = (H != 0).any(axis=0)
-    if u_dphi_dx is not False:
+    if u_dphi_dx not in (False, "explicit"):
         used = np.convolve(used, np.ones(3), mode="same") > 0
     return used
 
@@ -240,9 +240,13 @@ def relative_motion(motions: xr.Dataset, elevations: xr.Dataset, points, *, diff
     elevations: `sectional_elevations` on the same speeds, directions and frequencies.
     diffraction / radiation False leave those waves out (then relative = kinematic exactly).
     u_dphi_dx: keep the U d(phi)/dx term of Bernoulli's elevation (module docstring): False (the
-    default, strip theory's elevation), True (on every potential: the consistent linear elevation)
-    or "radiation" (on the radiation potentials only, not the diffraction potential: seed 003's
-    appendix Table 3, whose pitch and yaw waves carry the term and whose diffracted wave does not).
+    default, strip theory's elevation), True (on every potential: the consistent linear elevation),
+    "radiation" (on the radiation potentials only, not the diffraction potential: seed 003's
+    appendix Table 3, whose pitch and yaw waves carry the term and whose diffracted wave does not)
+    or "explicit" (on the radiation potentials' explicit x-factors only: zeta_5 = (-x + 2U/(i w_e))
+    zeta_3, zeta_6 = (x - 2U/(i w_e)) zeta_2, the sections' own variation along x dropped as strip
+    theory drops it; the same as "radiation" on uniform sections, and what Table 3 shows on a
+    real hull: docs/seeds/003.md).
 
     Returns a Dataset over (speed, wave_direction, omega, point): absolute_motion, incident_wave,
     diffraction_wave, radiation_wave (..., dof: the actual wave eta_k zeta_k of each mode),
@@ -251,8 +255,8 @@ def relative_motion(motions: xr.Dataset, elevations: xr.Dataset, points, *, diff
     relative_velocity (i omega_e zeta_R), motion (the rao, rotations per wave slope); all complex,
     per unit wave amplitude.
     """
-    if not (isinstance(u_dphi_dx, bool) or u_dphi_dx == "radiation"):
-        raise InputError(f"relative_motion: u_dphi_dx = {u_dphi_dx!r}: expected False, True or 'radiation'")
+    if not (isinstance(u_dphi_dx, bool) or u_dphi_dx in ("radiation", "explicit")):
+        raise InputError(f"relative_motion: u_dphi_dx = {u_dphi_dx!r}: expected False, True, 'radiation' or 'explicit'")
     names, xyz = points_array(points)
     for dim in ("speed", "wave_direction", "omega"):
         a, b = motions[dim].values, elevations[dim].values
@@ -291,6 +295,8 @@ def relative_motion(motions: xr.Dataset, elevations: xr.Dataset, points, *, diff
         # zeta = zeta0 - (U/(i w_e)) d(zeta0)/dx, zeta0 = -(i w_e/g) phi (module docstring)
         grad = lambda a: np.gradient(a, x_st, axis=3)
         de = np.einsum("sdwtpm,pt->sdwpm", grad(rad_st), H)
+        if u_dphi_dx == "explicit":
+            de = np.zeros_like(de)
         dd = np.einsum("sdwtp,pt->sdwp", grad(dif_st), H)
         extra = np.zeros_like(zeta)
         extra[..., 1], extra[..., 2], extra[..., 3] = de[..., 0], de[..., 1], de[..., 2]
