@@ -151,7 +151,11 @@ def wave_matrices(nodes, normals, weights, k, heading, g):
     s = np.sin(np.asarray(heading, dtype=float))[:, None]
     y, z = nodes[None, :, 0], nodes[None, :, 1]
     ny, nz = normals[None, :, 0], normals[None, :, 1]
-    e = weights[None, :] * np.exp(k * z - 1j * k * y * s)
+    # e^{kz} once per distinct wave number (the headings share it), the phase per wave
+    k_unique, k_index = np.unique(k[:, 0], return_inverse=True)
+    decay = (weights[None, :] * np.exp(k_unique[:, None] * z))[k_index]
+    kys = k * y * s
+    e = decay * (np.cos(kys) - 1j * np.sin(kys))
     e_mirror = np.conj(e)        # the weights are real
     amp = 1j * np.sqrt(g * k)
     v, v_mirror = amp * e * (nz - 1j * s * ny), amp * e_mirror * (nz + 1j * s * ny)

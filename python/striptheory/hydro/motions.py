@@ -373,57 +373,58 @@ def motions_dataset(cond: Conditions, eta, parts: dict, M, C, *, rho: float, g: 
     rao = eta.copy()
     rao[..., ROTATIONS] = eta[..., ROTATIONS] / cond.k[..., None]
     A = parts["added_mass"]
-    ds = xr.Dataset(
-        coords=dict(
-            speed=("speed", cond.speed, {"units": "m/s"}),
-            wave_direction=("wave_direction", cond.direction_deg, {"units": "deg"}),
-            omega=("omega", cond.omega, {"units": "rad/s", "long_name": "wave frequency"}),
-            dof=("dof", list(DOFS)),
-            radiating_dof=("radiating_dof", list(DOFS)),
-            influenced_dof=("influenced_dof", list(DOFS)),
-            omega_e=(("speed", "wave_direction", "omega"), cond.omega_e,
-                     {"units": "rad/s", "long_name": "encounter frequency"}),
-            wave_number=("omega", cond.wave_number, {"units": "rad/m"}),
-            wavelength=("omega", 2 * np.pi / cond.wave_number, {"units": "m"}),
-            period=("omega", 2 * np.pi / np.asarray(cond.omega, dtype=float),
-                    {"units": "s", "long_name": "wave period 2 pi / omega"}),
-            froude_number=("speed", cond.speed / np.sqrt(g * length)),
-        )
+    coords = dict(
+        speed=("speed", cond.speed, {"units": "m/s"}),
+        wave_direction=("wave_direction", cond.direction_deg, {"units": "deg"}),
+        omega=("omega", cond.omega, {"units": "rad/s", "long_name": "wave frequency"}),
+        dof=("dof", list(DOFS)),
+        radiating_dof=("radiating_dof", list(DOFS)),
+        influenced_dof=("influenced_dof", list(DOFS)),
+        omega_e=(("speed", "wave_direction", "omega"), cond.omega_e,
+                 {"units": "rad/s", "long_name": "encounter frequency"}),
+        wave_number=("omega", cond.wave_number, {"units": "rad/m"}),
+        wavelength=("omega", 2 * np.pi / cond.wave_number, {"units": "m"}),
+        period=("omega", 2 * np.pi / np.asarray(cond.omega, dtype=float),
+                {"units": "s", "long_name": "wave period 2 pi / omega"}),
+        froude_number=("speed", cond.speed / np.sqrt(g * length)),
     )
     dims6 = ("speed", "wave_direction", "omega", "dof")
     dims66 = ("speed", "wave_direction", "omega", "radiating_dof", "influenced_dof")
     force_units = "N/m, N m/m per wave amplitude"
-    ds["rao"] = (dims6, rao, {"units": "m/m (translations), rad/rad of wave slope (rotations)"})
-    ds["rao_per_amplitude"] = (dims6, eta, {"units": "m/m (translations), rad/m (rotations)"})
-    ds["excitation_force"] = (dims6, signed(parts["excitation_force"]),
+    # one constructor call: assigning variables one by one re-aligns the dataset each time
+    data = {}
+    data["rao"] = (dims6, rao, {"units": "m/m (translations), rad/rad of wave slope (rotations)"})
+    data["rao_per_amplitude"] = (dims6, eta, {"units": "m/m (translations), rad/m (rotations)"})
+    data["excitation_force"] = (dims6, signed(parts["excitation_force"]),
                               {"units": force_units, "long_name": "total exciting force solved: hull and extra terms"})
-    ds["froude_krylov_force"] = (dims6, signed(parts["froude_krylov_force"]), {"units": force_units, "part": "hull"})
-    ds["diffraction_force"] = (dims6, signed(parts["diffraction_force"]),
+    data["froude_krylov_force"] = (dims6, signed(parts["froude_krylov_force"]), {"units": force_units, "part": "hull"})
+    data["diffraction_force"] = (dims6, signed(parts["diffraction_force"]),
                                {"units": force_units, "method": diffraction, "part": "hull"})
     if parts["diffraction_force_check"] is not None:
-        ds["diffraction_force_check"] = (
+        data["diffraction_force_check"] = (
             dims6, signed(parts["diffraction_force_check"]),
             {"units": force_units, "method": other, "long_name": "diffraction force by the other method (not used)"},
         )
-    ds["extra_excitation"] = (dims6, signed(parts["extra_excitation"]),
+    data["extra_excitation"] = (dims6, signed(parts["extra_excitation"]),
                               {"units": force_units, "long_name": "exciting force of the extra terms (fins)"})
-    ds["added_mass"] = (dims66, swap(A), {"units": "kg, kg m, kg m^2", "part": "hull, potential flow"})
-    ds["radiation_damping"] = (dims66, swap(parts["radiation_damping"]),
+    data["added_mass"] = (dims66, swap(A), {"units": "kg, kg m, kg m^2", "part": "hull, potential flow"})
+    data["radiation_damping"] = (dims66, swap(parts["radiation_damping"]),
                                {"units": "kg/s, kg m/s, kg m^2/s", "part": "hull, potential flow (no viscous damping)"})
-    ds["viscous_damping"] = (dims66, swap(parts["viscous_damping"]),
+    data["viscous_damping"] = (dims66, swap(parts["viscous_damping"]),
                              {"units": "kg/s, kg m/s, kg m^2/s", "long_name": "equivalent linear viscous damping (roll)"})
-    ds["extra_impedance"] = (dims66, swap(signed66(parts["extra_impedance"])),
+    data["extra_impedance"] = (dims66, swap(signed66(parts["extra_impedance"])),
                              {"units": "N/m, N, N m (per unit motion)", "long_name": "impedance of the extra terms (fins)"})
-    ds["impedance"] = (dims66, swap(signed66(parts["impedance"])),
+    data["impedance"] = (dims66, swap(signed66(parts["impedance"])),
                        {"units": "N/m, N, N m (per unit motion)",
                         "long_name": "total impedance solved: -w_e^2 (M + A) + i w_e (B + B_viscous) + C + extra"})
-    ds["inertia_matrix"] = (("radiating_dof", "influenced_dof"), M.T, {"units": "kg, kg m, kg m^2"})
-    ds["restoring"] = (("radiating_dof", "influenced_dof"), C.T, {"units": "N/m, N, N m/rad", "part": "hull"})
-    ds["natural_period"] = (
+    data["inertia_matrix"] = (("radiating_dof", "influenced_dof"), M.T, {"units": "kg, kg m, kg m^2"})
+    data["restoring"] = (("radiating_dof", "influenced_dof"), C.T, {"units": "N/m, N, N m/rad", "part": "hull"})
+    data["natural_period"] = (
         ("speed", "dof"),
         natural_periods(cond.omega_eval, A, M, C),
         {"units": "s", "long_name": "undamped natural period from C and M + A(w_n), uncoupled; NaN where C_jj <= 0"},
     )
+    ds = xr.Dataset(data, coords=coords)
     ds.attrs.update(CONVENTIONS)
     ds.attrs.update(rho=float(rho), g=float(g), length=float(length), diffraction=diffraction,
                     omega_e_floor=float(cond.floor), transom_terms=int(bool(transom)))

@@ -321,11 +321,12 @@ def section_pressure_integrals(contours, wave_number, heading_rad, *, nodes=None
         z = p0[:, None, 1] + t[None, :] * (p1[:, None, 1] - p0[:, None, 1])
         dz = (p1[:, 1] - p0[:, 1])[:, None] * wq[None, :]
         ks = (k * s)[..., None, None]
-        kk = k[..., None, None]
         small = np.abs(ks * y) < 1e-8
         with np.errstate(invalid="ignore", divide="ignore"):
             G = np.where(small, y, np.sin(ks * y) / np.where(small, 1.0, ks))
-        G = G * np.exp(kk * z) * dz
+        # e^{kz} once per distinct wave number (the headings share it)
+        k_unique, k_index = np.unique(k, return_inverse=True)
+        G = G * (np.exp(k_unique[:, None, None] * z) * dz)[k_index.reshape(k.shape)]
         orientation = 2.0 * np.sign(signed_area)
         total = total + orientation * np.sum(G, axis=(-2, -1))
         total_z = total_z + orientation * np.sum(G * z, axis=(-2, -1))
