@@ -2,8 +2,9 @@
 single-process rate (parallel efficiency), and the per-case time spent outside the core.
 
     python benches/bench_batch.py [--variants 200] [--workers N]
+    python benches/bench_batch.py --variants 1000 --no-single    # the 1,000-hull design study
 
-The study: 200 variants of Wigley III (5 lengths x 5 beams x 4 draughts x 2 prismatic changes,
+The study: 200 variants of Wigley III (5 lengths x 5 beams x 4 draughts x 2 prismatic changes, more of them for larger --variants;
 striptheory.variation.make_study), each one speed, head seas, 6 wavelengths, 21 stations: small
 cases, so that the batch machinery's own cost is visible. Printed:
 
@@ -56,8 +57,10 @@ def make_cases(folder: Path, n: int) -> list[Path]:
     from striptheory.workflow.study import make_study, variants
 
     (folder / "template.toml").write_text(TEMPLATE)
+    # 5 lengths x 5 beams x 4 draughts x as many prismatic changes as n needs (2 for 200, 10 for 1,000)
+    n_cp = max(2, int(np.ceil(n / 100)))
     study = variants(length=np.linspace(0.9, 1.1, 5), beam=np.linspace(0.85, 1.15, 5),
-                     draught=np.linspace(0.9, 1.1, 4), delta_cp=[0.0, 0.03])[:n]
+                     draught=np.linspace(0.9, 1.1, 4), delta_cp=np.linspace(0.0, 0.03, n_cp))[:n]
     return make_study(Hull.wigley(3, n_stations=21, n_waterlines=41), folder / "template.toml",
                       folder / "study", study)
 
@@ -110,6 +113,8 @@ def main(argv=None) -> None:
     parser.add_argument("--variants", type=int, default=200)
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--sample", type=int, default=20, help="cases timed in-process")
+    parser.add_argument("--no-single", action="store_true",
+                        help="skip the 1-worker batch (a 1,000-variant study: only the timed run on all workers)")
     args = parser.parse_args(argv)
     with tempfile.TemporaryDirectory(prefix="bench-batch-") as folder:
         folder = Path(folder)
@@ -117,11 +122,17 @@ def main(argv=None) -> None:
         os.environ.setdefault("RAYON_NUM_THREADS", "1")  # like a batch worker: one core thread
         stages = in_process(paths, min(args.sample, len(paths)))
         load_before = os.getloadavg()[0]
-        wall_1, n_1, report_1 = timed_batch(folder / "study", folder / "out1", 1)
+        wall_1, n_1, report_1 = (None, 0, None) if args.no_single else timed_batch(folder / "study", folder / "out1", 1)
         wall_n, n_n, _ = timed_batch(folder / "study", folder / "outN", args.workers)
         load_after = os.getloadavg()[0]
-    rate_1, rate_n = n_1 / wall_1, n_n / wall_n
     print(f"study: {len(paths)} variants of Wigley III, 1 speed x 1 direction x 6 wavelengths, 21 stations")
+    if args.no_single:
+        print(f"in-process per case: read {1e3 * stages['read']:.1f} ms, solve {1e3 * stages['core'] + 1e3 * stages['solve_rest']:.1f} ms, "
+              f"NetCDF encode {1e3 * stages['encode']:.1f} ms")
+        print(f"batch, {args.workers} workers: {wall_n:7.2f} s for {n_n} cases, {n_n / wall_n:6.2f} cases/s")
+        print(f"machine load average {load_before:.2f} before, {load_after:.2f} after, on {os.cpu_count()} cores")
+        return
+    rate_1, rate_n = n_1 / wall_1, n_n / wall_n
     print(f"in-process per case: read {1e3 * stages['read']:.1f} ms, core {1e3 * stages['core']:.1f} ms, "
           f"rest of solve {1e3 * stages['solve_rest']:.1f} ms, NetCDF encode {1e3 * stages['encode']:.1f} ms "
           f"(total {1e3 * stages['total']:.1f} ms; outside the core {1e3 * (stages['total'] - stages['core']):.1f} ms "

@@ -72,8 +72,14 @@ def resample_polyline(points: np.ndarray, n_points: int = DEFAULT_POINTS_PER_CON
     # Density on a fine grid of arc length: 1 + turning (spread over ~5 % of the girth) + waterline.
     grid = np.linspace(0.0, total, 2001)
     sigma = 0.05 * total
-    bumps = turn[None, :] * np.exp(-0.5 * ((grid[:, None] - s[None, :]) / sigma) ** 2)
-    density = 1.0 + (total / (0.5 * math.pi)) * bumps.sum(axis=1) / (sigma * math.sqrt(2 * math.pi))
+    # sum_j turn_j exp(-((grid - s_j) / sigma)^2 / 2) over the turning vertices, in place (no
+    # temporaries of the (grid, vertex) size beyond one: a dense contour has hundreds of vertices)
+    turning = turn > 0.0
+    gauss = np.subtract.outer(grid, s[turning])
+    gauss *= gauss
+    gauss *= -0.5 / sigma**2
+    np.exp(gauss, out=gauss)
+    density = 1.0 + (total / (0.5 * math.pi)) * (gauss @ turn[turning]) / (sigma * math.sqrt(2 * math.pi))
     if waterline_end:
         density += 2.0 * np.exp(-(total - grid) / (0.1 * total))
     cumulative = np.concatenate([[0.0], np.cumsum(0.5 * (density[1:] + density[:-1]) * np.diff(grid))])

@@ -30,6 +30,7 @@ above the baseline (small-angle: sections stay perpendicular to the baseline).
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -59,6 +60,9 @@ from striptheory.geometry.limits import (
 )
 from striptheory.geometry.offsets import stations_from_offsets
 from striptheory.geometry.section import Section
+
+#: Conditions whose hydrostatics a Hull keeps (Hull.hydrostatics).
+HYDROSTATICS_CACHE_SIZE = 64
 
 
 @dataclass(frozen=True)
@@ -465,7 +469,30 @@ class Hull:
                      kg: float | None = None, integration: str = "spline") -> Hydrostatics:
         """Hydrostatic particulars at mean draught ``draught`` (m) and ``trim`` (m, by the stern +).
         ``rho`` kg/m^3, ``g`` m/s^2, ``kg`` (VCG above base, m) gives the GM values.
-        ``integration`` along x: "spline" (default), "pchip" or "trapezoid" (module docstring)."""
+        ``integration`` along x: "spline" (default), "pchip" or "trapezoid" (module docstring).
+
+        Kept per condition (a case asks for the same one several times: its mass, restoring
+        matrix, roll damping and summary); a Hull does not change after it is built."""
+        try:
+            key = (float(draught), float(trim), float(rho), float(g), str(integration))
+        except (TypeError, ValueError):     # not numbers: the checks inside say what was expected
+            key = None
+        cache = self.__dict__.setdefault("_hydrostatics_cache", {})
+        hs = cache.get(key) if key is not None else None
+        if hs is None:
+            hs = self._hydrostatics(draught, trim, rho, g, integration)
+            if key is not None:
+                if len(cache) >= HYDROSTATICS_CACHE_SIZE:   # a draught search asks for many conditions
+                    cache.clear()
+                cache[key] = hs
+        if kg is None:
+            return hs
+        return dataclasses.replace(hs, kg=kg, gm_t=hs.kmt - kg, gm_l=hs.kml - kg)
+
+    def _hydrostatics(self, draught: float, trim: float, rho: float, g: float, integration: str) -> Hydrostatics:
+        """The particulars of :meth:`hydrostatics` without kg (no GM values)."""
+        kg = None
+
         def integ(v):
             return self.integrate(v, integration)
 
