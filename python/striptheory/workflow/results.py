@@ -49,13 +49,13 @@ def _split(da: xr.DataArray) -> xr.DataArray:
 def encode_complex(ds: xr.Dataset) -> xr.Dataset:
     """A copy of ``ds`` with complex variables and coordinates split along a ``complex`` dim."""
     out = ds.copy()
-    for name in list(out.variables):
+    for name in list(out.coords):
         if np.iscomplexobj(out[name].values):
-            split = _split(out[name])
-            if name in out.coords:
-                out = out.drop_vars(name).assign_coords({name: split})
-            else:
-                out[name] = split
+            out = out.drop_vars(name).assign_coords({name: _split(out[name])})
+    # the data variables in one assignment (one by one, each would re-align the dataset)
+    split = {name: _split(out[name]) for name in out.data_vars if np.iscomplexobj(out[name].values)}
+    if split:
+        out = out.assign(split)
     if any(COMPLEX_DIM in out[v].dims for v in out.variables):
         out = out.assign_coords({COMPLEX_DIM: ["re", "im"]})
     out.attrs = {k: _storable(v) for k, v in out.attrs.items()}
