@@ -91,12 +91,17 @@ def resample_polyline(points: np.ndarray, n_points: int = DEFAULT_POINTS_PER_CON
     # Hand out the remaining intervals to the pieces with the largest weight per interval.
     while counts.sum() < intervals:
         counts[np.argmax(weights / counts)] += 1
-    pieces = [s[knots[:1]]]
-    for k, count in enumerate(counts):
-        w_inner = np.linspace(knot_w[k], knot_w[k + 1], count + 1)[1:-1]
-        pieces.append(np.interp(w_inner, cumulative, grid))
-        pieces.append(s[knots[k + 1:k + 2]])
-    new_s = np.concatenate(pieces)
+    # the knots at their own arc length, count - 1 points inside piece k at equal steps of the
+    # cumulative density (as np.linspace(knot_w[k], knot_w[k + 1], count + 1) places them)
+    starts = np.concatenate([[0], np.cumsum(counts)])
+    new_s = np.empty(starts[-1] + 1)
+    new_s[starts] = s[knots]
+    piece = np.repeat(np.arange(counts.size), counts - 1)
+    step_in_piece = np.arange(piece.size) - (starts[:-1] - np.arange(counts.size))[piece] + 1
+    w_inner = step_in_piece * (np.diff(knot_w) / counts)[piece] + knot_w[piece]
+    inner = np.ones(new_s.size, dtype=bool)
+    inner[starts] = False
+    new_s[inner] = np.interp(w_inner, cumulative, grid)
     return np.column_stack([np.interp(new_s, s, pts[:, 0]), np.interp(new_s, s, pts[:, 1])])
 
 

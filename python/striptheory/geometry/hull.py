@@ -31,7 +31,7 @@ above the baseline (small-angle: sections stay perpendicular to the baseline).
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -86,6 +86,9 @@ class UnderwaterStation:
     girth: float          #: wetted girth, both sides, m
     waterline_inertia: float  #: transverse second moment of the waterline breadth about y = 0, m^3
     waterline_y: tuple = ()   #: port-side waterline points y (m): one per half contour, two per demihull
+    #: the contours as a validated Section (built by the hull's solvability check; None when
+    #: dry or not resampled): solvers reuse it instead of validating and panelling again
+    section: object = field(default=None, compare=False, repr=False)
 
 
 # --------------------------------------------------------------------------------------------
@@ -424,21 +427,20 @@ class Hull:
                     sec[0, 1] = 0.0
                 contours.append(sec)
                 wets.append(wet)
-            if contours and n_points is not None:
-                self._check_solvable(i, h, contours, wets)
+            section = self._check_solvable(i, h, contours, wets) if contours and n_points is not None else None
             cz_sec = moment / area - h if area > 0 else 0.0
             result.append(UnderwaterStation(
                 index=i, x=float(self.x[i]), contours=contours, beam=float(beam),
                 draught=float(h - lowest), area=float(area), waterline_z=float(h),
                 centroid_z=float(cz_sec), girth=float(girth), waterline_inertia=float(inertia),
-                waterline_y=tuple(wl_y)))
+                waterline_y=tuple(wl_y), section=section))
         return result
 
     def _check_solvable(self, i, h, contours, wets):
         """The core's checks of station i's immersed contours (what the section solver gets), its
         refusal located by file, station, x and, for a contour that crosses itself, where."""
         try:
-            Section(contours)
+            return Section(contours)
         except GeometryError as exc:
             where = f"{self.source}: " if self.source else ""
             located = f"{where}station {i} (x = {self.x[i]:g} m) below the waterline z = {h:g} m"

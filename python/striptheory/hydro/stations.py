@@ -195,6 +195,15 @@ def solve_sections(sections: Sequence[Section | None], omega_e, *, wave_number=N
     return ds
 
 
+def section_of(station) -> Section | None:
+    """The Section of an immersed station (geometry.hull.UnderwaterStation): the one its hull's
+    check built, else validated here; None for a dry or zero-breadth station."""
+    if not station.contours:
+        return None
+    section = getattr(station, "section", None)
+    return section if section is not None else Section(station.contours)
+
+
 def section_solver_from_core(stations, *, rho, g, panels=None, progress=None):
     """A ``section_solver`` for solve_motions backed by :func:`solve_sections`.
 
@@ -205,7 +214,7 @@ def section_solver_from_core(stations, *, rho, g, panels=None, progress=None):
     if not any(s.contours for s in stations):
         raise InputError("hull: no station is immersed at this draught and trim")
     # zero-breadth stations go in as None: the core returns exact zeros for them
-    sections = [Section(s.contours) if s.contours else None for s in stations]
+    sections = [section_of(s) for s in stations]
 
     def solver(omega_e, wave_number, heading):
         ds = solve_sections(sections, omega_e, wave_number=wave_number, heading=np.degrees(heading), rho=rho, g=g,

@@ -19,11 +19,10 @@ from striptheory.appendages.fins import Fin, fin_terms
 from striptheory.errors import InputError, StripTheoryError
 from striptheory.geometry.hydrostatics import integration_weights
 from striptheory.geometry.limits import check_panels
-from striptheory.geometry.section import Section
 from striptheory.hydro.frequency_grid import DEFAULT_TOLERANCE, FrequencyGrids
 from striptheory.hydro.motions import encounter_conditions, solve_motions
 from striptheory.hydro.roll_damping import ikeda_damping_function
-from striptheory.hydro.stations import limiting_added_mass, section_solver_from_core
+from striptheory.hydro.stations import limiting_added_mass, section_of, section_solver_from_core
 from striptheory.seakeeping.relative_motion import (
     points_array,
     relative_motion,
@@ -121,7 +120,7 @@ def station_solver(stations, *, method: str, rho: float, g: float, panels=None, 
         raise InputError(f"method = {method!r}: expected 'grid' or 'exact'")
     if not any(s.contours for s in stations):
         raise InputError("hull: no station is immersed at this draught and trim")
-    sections = [Section(s.contours) if s.contours else None for s in stations]
+    sections = [section_of(s) for s in stations]
     return FrequencyGrids(sections, rho=rho, g=g, tolerance=tolerance, panels=panels)
 
 
