@@ -66,6 +66,11 @@ NU_HALF_BEAM_TOP = 9.0
 DEFAULT_TOLERANCE = 1e-3
 #: First grid spacing in ln(omega_e^2) (about 3.3 nodes per decade of nu; refinement adds the rest).
 INITIAL_SPACING = 1.0
+#: Least span in ln(omega_e^2) of a station's grid and of its first band (a case of few, close
+#: encounter frequencies: head seas at a few speeds). 2 instead of 5 takes the shipped cases'
+#: grids from 1,096 to 854 nodes (Wigley I), 663 to 610 (S-175), 502 to 371 (Series 60) with the
+#: same RAO errors against the exact path (1.1e-5 -> 5.5e-6, 5.8e-4, 9.8e-4 of the peak).
+MIN_SPAN = 2.0
 #: Leave-one-out error over the interpolation error of the full grid (module doc).
 LEAVE_ONE_OUT_FACTOR = 4.0
 #: The grid stops refining after this many rounds or nodes per station.
@@ -326,14 +331,14 @@ class FrequencyGrids:
             girth = max(polyline_length(c) for c in sec.contours)
             nu_top = min(nu_hi, 2.0 * self.nu_half_beam_top / beam)
             x_top = np.log(self.g * nu_top)
-            x_lo = min(np.log(self.g * nu_lo), x_top - 5 * INITIAL_SPACING)
+            x_lo = min(np.log(self.g * nu_lo), x_top - MIN_SPAN)
             bands = []
             panels = self.panels
             while True:
                 x_hi = min(x_top, np.log(self.g * panels / DEFAULT_BODY_PANELS * RESOLVED_NU_GIRTH / girth))
                 if panels >= MAX_GRID_PANELS or self.fixed_panels:
                     x_hi = x_top
-                x_hi = max(x_hi, x_lo + 4 * INITIAL_SPACING) if not bands else x_hi
+                x_hi = max(x_hi, x_lo + MIN_SPAN) if not bands else x_hi
                 n = max(STENCIL + 1, int(np.ceil((x_hi - x_lo) / INITIAL_SPACING)) + 1)
                 band = StationGrid(index=i, beam=beam, girth=girth, panels=panels, nu_top=np.exp(x_hi) / self.g)
                 first[len(self._bands)] = np.sqrt(np.exp(np.linspace(x_lo, x_hi, n)))
