@@ -156,15 +156,26 @@ def wave_matrices(nodes, normals, weights, k, heading, g):
     s = np.sin(np.asarray(heading, dtype=float))[:, None]
     y, z = nodes[None, :, 0], nodes[None, :, 1]
     ny, nz = normals[None, :, 0], normals[None, :, 1]
-    # e^{kz} once per distinct wave number (the headings share it), the phase per wave
+    # e^{kz} once per distinct wave number (the headings share it), the phase per wave. With
+    # D = w e^{kz}, c = cos(k y sin mu), s' = sin(k y sin mu), e = D (c - i s') and e' = conj(e):
+    #   v + v' = 2 i sqrt(gk) D (c n_z - sin mu s' n_y),  v - v' = 2 sqrt(gk) D (sin mu c n_y + s' n_z),
+    #   e + e' = 2 D c,  e - e' = -2 i D s'  (real arithmetic, one complex array per output)
     k_unique, k_index = np.unique(k[:, 0], return_inverse=True)
-    decay = (weights[None, :] * np.exp(k_unique[:, None] * z))[k_index]
+    decay = 2.0 * (weights[None, :] * np.exp(k_unique[:, None] * z))[k_index]
     kys = k * y * s
-    e = decay * (np.cos(kys) - 1j * np.sin(kys))
-    e_mirror = np.conj(e)        # the weights are real
-    amp = 1j * np.sqrt(g * k)
-    v, v_mirror = amp * e * (nz - 1j * s * ny), amp * e_mirror * (nz + 1j * s * ny)
-    return np.stack([v + v_mirror, v - v_mirror]), np.stack([e + e_mirror, e - e_mirror])
+    c, sn = np.cos(kys), np.sin(kys)
+    root = np.sqrt(g * k)
+    V = np.empty((2,) + kys.shape, dtype=complex)
+    V[0].real = 0.0
+    V[0].imag = root * decay * (c * nz - s * sn * ny)
+    V[1].real = root * decay * (s * c * ny + sn * nz)
+    V[1].imag = 0.0
+    E = np.empty_like(V)
+    E[0].real = decay * c
+    E[0].imag = 0.0
+    E[1].real = 0.0
+    E[1].imag = -decay * sn
+    return V, E
 
 
 def haskind_products(potential: np.ndarray, V: np.ndarray) -> np.ndarray:
