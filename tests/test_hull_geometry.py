@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from striptheory.geometry.curves import resample_polyline
@@ -71,6 +71,7 @@ BASE = Hull.from_stations(BASE_X, [wigley_station(x) for x in BASE_X], length=3.
 
 
 @given(st.lists(st.floats(0.001, 2.999), min_size=1, max_size=6, unique=True))
+@example([1.8])   # found by hypothesis: a station 2e-16 m from linspace's 1.7999999999999998
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 def test_hydrostatics_unchanged_by_adding_redundant_stations_from_the_hull_surface(extra):
     x = np.union1d(BASE_X, np.round(extra, 6))

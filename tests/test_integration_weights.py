@@ -33,3 +33,16 @@ def test_the_weights_are_not_shared_between_callers():
     w = integration_weights(x)
     w[:] = 0.0
     assert integration_weights(x).sum() == pytest.approx(1.0, rel=1e-14)
+
+
+@pytest.mark.parametrize("gap", [2.2e-16, 1e-13, 1e-10])
+def test_a_station_repeated_a_hair_apart_leaves_the_integral_of_a_smooth_function(gap):
+    # a hull's stations 2e-16 m apart (linspace's 1.7999999999999998 beside a user's 1.8) are one
+    # station: the weights through 1/spacing lost 6e-5 of a Wigley volume before they were merged
+    x0 = np.linspace(0.0, 3.0, 41)
+    f = lambda t: np.sin(t) * (3.0 - t) + 1.0  # noqa: E731
+    reference = CubicSpline(x0, f(x0)).integrate(0.0, 3.0)
+    x = np.sort(np.concatenate([x0, [x0[24] + gap * 3.0]]))
+    assert x.size == 42
+    assert integration_weights(x) @ f(x) == pytest.approx(reference, rel=1e-10)
+    assert integration_weights(x).sum() == pytest.approx(3.0, rel=1e-13)

@@ -95,7 +95,22 @@ def integration_weights(x, integration: str = "spline") -> np.ndarray:
         return trapezoid(np.eye(len(x)), x, axis=1)
     if integration != "spline":
         raise InputError(f"integration = {integration!r}: only the linear rules 'spline' and 'trapezoid' have weights")
+    close = np.diff(x) <= COINCIDENT_STATIONS * (x[-1] - x[0])
+    if close.any():
+        # Stations closer than that are one station to the spline: its equations through
+        # 1/spacing lose every digit (2e-16 apart: 6e-5 of a Wigley hull's volume), and the
+        # station's weight is shared among them
+        group = np.concatenate([[0], np.cumsum(~close)])
+        first = np.concatenate([[True], ~close])
+        merged = integration_weights(x[first], integration)
+        return merged[group] / np.bincount(group)[group]
     return _spline_weights(tuple(x)).copy()
+
+
+#: Stations closer than this fraction of the hull's length count as one in the spline rule (its
+#: weights from the spline's equations keep 5e-13 of a hull's volume at 1e-8 apart, 2e-8 at
+#: 1e-12, 6e-5 at 2e-16 against the same hull without the extra station).
+COINCIDENT_STATIONS = 1e-8
 
 
 @functools.lru_cache(maxsize=64)
