@@ -1,9 +1,13 @@
 //! Section contours: validation, a smooth corner-keeping interpolant, and the solver's panels.
 //!
 //! Frame: y to port, z up, z = 0 the calm waterline, fluid below. A contour starting on y = 0
-//! is the port half of a centre hull (keel to waterline); a contour entirely in y > 0 is an
-//! off-centre demihull given as its full contour (waterline to waterline). Both are mirrored
-//! about y = 0 by the solver, which only panels the port side.
+//! is either the port half of a centre hull (keel to waterline) or, if it ends on y = 0 below
+//! the waterline, the port half of a submerged body on the centreline (a bulb, a fin body); a
+//! contour entirely in y > 0 is an off-centre demihull given as its full contour (waterline to
+//! waterline), or, if it never reaches the waterline, a submerged closed loop (a SWATH's pod
+//! beyond its strut). All are mirrored about y = 0 by the solver, which only panels the port
+//! side. Only contours through the surface get waterline points and an irregular-frequency lid:
+//! the interior of a submerged contour has no free surface, hence no irregular frequencies.
 
 use crate::error::CoreError;
 
@@ -29,6 +33,26 @@ pub enum ContourKind {
     CentreHalf,
     /// Off-centre demihull: full contour, both ends on the waterline, y > 0 throughout.
     Demihull,
+    /// Port half of a submerged body on the centreline: starts and ends on y = 0, z < 0 throughout.
+    CentreSubmerged,
+    /// Off-centre submerged closed loop: y > 0 and z < 0 throughout (stored closed: the last
+    /// point repeats the first).
+    Submerged,
+}
+
+impl ContourKind {
+    /// True for the contours through the free surface (waterline points, lid).
+    pub fn pierces_surface(self) -> bool {
+        matches!(self, ContourKind::CentreHalf | ContourKind::Demihull)
+    }
+    fn describe(self) -> &'static str {
+        match self {
+            ContourKind::CentreHalf => "centre hull",
+            ContourKind::Demihull => "demihull",
+            ContourKind::CentreSubmerged => "submerged centre body",
+            ContourKind::Submerged => "submerged",
+        }
+    }
 }
 
 /// A validated contour (port side), oriented so that the body lies on its left when walking
@@ -70,14 +94,16 @@ fn point_segment_distance(c: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
 
 /// Closed polygon of the full (mirrored) body of a contour, for containment tests.
 fn closed_full_polygon(c: &Contour) -> Vec<[f64; 2]> {
+    let p = &c.points;
     match c.kind {
-        ContourKind::Demihull => c.points.clone(),
-        ContourKind::CentreHalf => {
-            let mut p = c.points.clone();
-            for q in c.points.iter().rev().skip(1) {
-                p.push([-q[0], q[1]]);
-            }
-            p
+        ContourKind::Demihull => p.clone(),
+        ContourKind::Submerged => p[..p.len() - usize::from(p.len() > 1 && p[0] == p[p.len() - 1])].to_vec(),
+        ContourKind::CentreHalf | ContourKind::CentreSubmerged => {
+            // the port half, then the starboard one back (points on the axis once)
+            let mut full = p.clone();
+            let skip_last = usize::from(c.kind == ContourKind::CentreSubmerged);
+            full.extend(p[1..p.len() - skip_last].iter().rev().map(|q| [-q[0], q[1]]));
+            full
         }
     }
 }
@@ -143,18 +169,6 @@ impl SectionGeometry {
                 }
                 p[1] = p[1].min(0.0);
             }
-            let n = pts.len();
-            let last = pts[n - 1];
-            if last[1].abs() > tol {
-                return g(format!("contour {ci}: last point (y = {}, z = {}) is not on the waterline z = 0", last[0], last[1]));
-            }
-            pts[n - 1][1] = 0.0;
-            let kind = if pts[0][0].abs() <= tol {
-                pts[0][0] = 0.0;
-                ContourKind::CentreHalf
-            } else {
-                ContourKind::Demihull
-            };
             for (k, p) in pts.iter().enumerate() {
                 if p[0] < -tol {
                     return g(format!(
@@ -163,62 +177,110 @@ impl SectionGeometry {
                     ));
                 }
             }
+            let kind = contour_kind(ci, &pts, tol)?;
             match kind {
                 ContourKind::CentreHalf => {
+                    pts[0][0] = 0.0;
+                    let n = pts.len();
+                    pts[n - 1][1] = 0.0;
+                }
+                ContourKind::Demihull => {
+                    pts[0][1] = 0.0;
+                    let n = pts.len();
+                    pts[n - 1][1] = 0.0;
+                }
+                ContourKind::CentreSubmerged => {
+                    pts[0][0] = 0.0;
+                    let n = pts.len();
+                    pts[n - 1][0] = 0.0;
+                }
+                ContourKind::Submerged => {
+                    // a loop given closed (last point = first) is the same loop
+                    let n = pts.len();
+                    if n > 2 && (pts[n - 1][0] - pts[0][0]).hypot(pts[n - 1][1] - pts[0][1]) <= tol {
+                        pts.pop();
+                    }
+                }
+            }
+            let n = pts.len();
+            let min_points = if kind == ContourKind::CentreHalf { 2 } else { 3 };
+            if n < min_points {
+                return g(format!("contour {ci}: a {} contour needs at least {min_points} points, got {n}", kind.describe()));
+            }
+            match kind {
+                ContourKind::CentreHalf | ContourKind::CentreSubmerged => {
                     if pts[0][1] >= -tol {
                         return g(format!("contour {ci}: keel point (y = 0) is on the waterline; expected z < 0"));
                     }
-                    for k in 1..n {
+                    let last_on_axis = usize::from(kind == ContourKind::CentreSubmerged);
+                    for k in 1..n - last_on_axis {
                         if pts[k][0] <= tol {
                             return g(format!(
-                                "contour {ci} point {k}: y = {} lies on the centreline (touches its mirror image); only the first (keel) point may have y = 0",
-                                pts[k][0]
+                                "contour {ci} point {k}: y = {} lies on the centreline (touches its mirror image); only the {} may have y = 0",
+                                pts[k][0],
+                                if last_on_axis == 1 { "first and last points of a submerged centre body" } else { "first (keel) point" }
                             ));
                         }
                     }
                 }
-                ContourKind::Demihull => {
-                    if pts[0][1].abs() > tol {
-                        return g(format!(
-                            "contour {ci}: first point (y = {}, z = {}) is neither on the centreline y = 0 (half of a centre hull) nor on the waterline z = 0 (demihull contour)",
-                            pts[0][0], pts[0][1]
-                        ));
-                    }
-                    pts[0][1] = 0.0;
-                    if n < 3 {
-                        return g(format!("contour {ci}: a demihull contour needs at least 3 points, got {n}"));
+                ContourKind::Demihull => {}
+                ContourKind::Submerged => {
+                    for (k, p) in pts.iter().enumerate() {
+                        if p[0] <= tol {
+                            return g(format!(
+                                "contour {ci} point {k}: y = {} reaches the centreline; an off-centre submerged contour lies in y > 0 \
+                                 (a submerged body on the centreline is given as its port half, from y = 0 round to y = 0)",
+                                p[0]
+                            ));
+                        }
                     }
                 }
             }
-            for k in 1..n - 1 {
+            // Points that must lie below the waterline: all but the two ends of a contour
+            // through the surface; every point of a submerged one.
+            let (lo, hi) = if kind.pierces_surface() { (1, n - 1) } else { (0, n) };
+            for k in lo..hi {
                 if pts[k][1] >= -tol {
-                    return g(format!(
-                        "contour {ci} point {k}: z = {} touches the waterline before the contour's end (expected z < 0)",
-                        pts[k][1]
-                    ));
+                    return g(if kind.pierces_surface() {
+                        format!("contour {ci} point {k}: z = {} touches the waterline before the contour's end (expected z < 0)", pts[k][1])
+                    } else {
+                        format!(
+                            "contour {ci} point {k}: z = {} touches the waterline; a {} contour lies entirely below z = 0 \
+                             (a contour through the surface starts and ends on the waterline)",
+                            pts[k][1],
+                            kind.describe()
+                        )
+                    });
                 }
             }
-            for k in 0..n - 1 {
-                let d = ((pts[k + 1][0] - pts[k][0]).powi(2) + (pts[k + 1][1] - pts[k][1]).powi(2)).sqrt();
-                if d <= tol {
-                    return g(format!("contour {ci}: points {k} and {} coincide (zero-length segment); remove the duplicate", k + 1));
+            let closed = kind == ContourKind::Submerged;
+            for k in 0..if closed { n } else { n - 1 } {
+                let (p, q) = (pts[k], pts[(k + 1) % n]);
+                if (q[0] - p[0]).hypot(q[1] - p[1]) <= tol {
+                    return g(format!("contour {ci}: points {k} and {} coincide (zero-length segment); remove the duplicate", (k + 1) % n));
                 }
             }
-            // Self-intersection among non-adjacent segments (the closing waterline segment included).
+            // Self-intersection among non-adjacent segments (the closing segment included: along
+            // the waterline, the centreline, or back to the first point of a loop).
             let mut segs: Vec<([f64; 2], [f64; 2])> = (0..n - 1).map(|k| (pts[k], pts[k + 1])).collect();
             let closing = match kind {
                 ContourKind::CentreHalf => (pts[n - 1], [0.0, 0.0]),
-                ContourKind::Demihull => (pts[n - 1], pts[0]),
+                _ => (pts[n - 1], pts[0]),
             };
             segs.push(closing);
             let m = segs.len();
             for a in 0..m {
                 for b in a + 2..m {
-                    if a == 0 && b == m - 1 && kind == ContourKind::Demihull {
+                    if a == 0 && b == m - 1 && kind != ContourKind::CentreHalf {
                         continue; // the closing segment meets the first one at the first point
                     }
                     if seg_intersect(segs[a].0, segs[a].1, segs[b].0, segs[b].1, tol) {
-                        let what = if b == m - 1 { "the waterline between its ends".to_string() } else { format!("segment {b} ({b} -> {})", b + 1) };
+                        let what = match (b == m - 1, kind) {
+                            (false, _) => format!("segment {b} ({b} -> {})", b + 1),
+                            (true, ContourKind::Submerged) => format!("the closing segment ({} -> 0)", n - 1),
+                            (true, ContourKind::CentreSubmerged) => "the centreline between its ends".to_string(),
+                            (true, _) => "the waterline between its ends".to_string(),
+                        };
                         return g(format!("contour {ci}: self-intersecting, segment {a} ({a} -> {}) crosses {what}", a + 1));
                     }
                 }
@@ -230,11 +292,14 @@ impl SectionGeometry {
             }
             if area < 0.0 {
                 match kind {
-                    ContourKind::Demihull => contour.points.reverse(),
                     ContourKind::CentreHalf => {
                         return g(format!("contour {ci}: the half contour runs the wrong way round (expected keel -> waterline with the body on the centreline side)"))
                     }
+                    _ => contour.points.reverse(),
                 }
+            }
+            if closed {
+                contour.points = closed_loop_from_corner(&contour.points);
             }
             out.push(contour);
         }
@@ -270,14 +335,77 @@ impl SectionGeometry {
         Ok(SectionGeometry { contours: out, scale })
     }
 
-    /// Beam at the waterline (outermost waterline points, both sides), m.
+    /// Beam at the waterline (outermost waterline points, both sides), m; 0 for a section whose
+    /// contours are all submerged.
     pub fn waterline_beam(&self) -> f64 {
-        2.0 * self.contours.iter().map(|c| c.points.last().unwrap()[0].max(c.points[0][0])).fold(0.0, f64::max)
+        2.0 * self
+            .contours
+            .iter()
+            .filter(|c| c.kind.pierces_surface())
+            .map(|c| c.points.last().unwrap()[0].max(c.points[0][0]))
+            .fold(0.0, f64::max)
+    }
+
+    /// The breadth that scales the section's frequency range (omega^2 B / 2g): the waterline
+    /// beam, or for a section of submerged contours only their overall breadth (both sides).
+    pub fn reference_breadth(&self) -> f64 {
+        let b = self.waterline_beam();
+        if b > 0.0 {
+            return b;
+        }
+        2.0 * self.contours.iter().flat_map(|c| c.points.iter()).map(|p| p[0]).fold(0.0, f64::max)
     }
 }
 
+/// The kind of a validated-so-far contour from where it starts and ends (see `ContourKind`).
+fn contour_kind(ci: usize, pts: &[[f64; 2]], tol: f64) -> Result<ContourKind, CoreError> {
+    let (first, last) = (pts[0], pts[pts.len() - 1]);
+    let on_axis = |p: [f64; 2]| p[0].abs() <= tol;
+    let on_waterline = |p: [f64; 2]| p[1].abs() <= tol;
+    let g = |m: String| Err(CoreError::Geometry(m));
+    if on_axis(first) {
+        if on_waterline(last) {
+            return Ok(ContourKind::CentreHalf);
+        }
+        if on_axis(last) && pts.len() > 2 {
+            return Ok(ContourKind::CentreSubmerged);
+        }
+        return g(format!(
+            "contour {ci}: last point (y = {}, z = {}) is not on the waterline z = 0 (where the half contour of a hull ends) \
+             nor on the centreline y = 0 (where the port half of a submerged centre body ends)",
+            last[0], last[1]
+        ));
+    }
+    if on_waterline(first) {
+        if !on_waterline(last) {
+            return g(format!("contour {ci}: last point (y = {}, z = {}) is not on the waterline z = 0", last[0], last[1]));
+        }
+        return Ok(ContourKind::Demihull);
+    }
+    if on_waterline(last) {
+        return g(format!(
+            "contour {ci}: first point (y = {}, z = {}) is neither on the centreline y = 0 (half of a centre hull) nor on the \
+             waterline z = 0 (demihull contour), but the contour ends on the waterline; a submerged contour lies entirely below it",
+            first[0], first[1]
+        ));
+    }
+    Ok(ContourKind::Submerged)
+}
+
+/// The loop (oriented, not repeating its first point) as a closed polyline that starts and ends
+/// at a corner (turning angle above `CORNER_ANGLE_DEG`) if it has one: the panelling then keeps
+/// every corner and a smooth loop has no artificial one.
+fn closed_loop_from_corner(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let n = points.len();
+    let corner = (0..n).find(|&k| turning_angle_deg(points[(k + n - 1) % n], points[k], points[(k + 1) % n]) > CORNER_ANGLE_DEG);
+    let start = corner.unwrap_or(0);
+    let mut loop_: Vec<[f64; 2]> = (0..=n).map(|k| points[(start + k) % n]).collect();
+    loop_[n] = loop_[0];
+    loop_
+}
+
 /// Monotone piecewise-cubic Hermite derivatives (Fritsch-Carlson) of values v at parameters t.
-fn pchip_slopes(t: &[f64], v: &[f64], start_slope: Option<f64>) -> Vec<f64> {
+fn pchip_slopes(t: &[f64], v: &[f64], start_slope: Option<f64>, end_slope: Option<f64>) -> Vec<f64> {
     let n = t.len();
     let h: Vec<f64> = (0..n - 1).map(|k| t[k + 1] - t[k]).collect();
     let del: Vec<f64> = (0..n - 1).map(|k| (v[k + 1] - v[k]) / h[k]).collect();
@@ -309,7 +437,22 @@ fn pchip_slopes(t: &[f64], v: &[f64], start_slope: Option<f64>) -> Vec<f64> {
     if let Some(s) = start_slope {
         d[0] = s;
     }
+    if let Some(s) = end_slope {
+        d[n - 1] = s;
+    }
     d
+}
+
+/// The Fritsch-Carlson interior slope at a node between segments of lengths h0, h1 and slopes
+/// d0, d1 (the joint of a smooth closed loop).
+fn pchip_joint_slope(h0: f64, h1: f64, d0: f64, d1: f64) -> f64 {
+    if d0 * d1 > 0.0 {
+        let w1 = 2.0 * h1 + h0;
+        let w2 = h1 + 2.0 * h0;
+        (w1 + w2) / (w1 / d0 + w2 / d1)
+    } else {
+        0.0
+    }
 }
 
 fn hermite(t0: f64, t1: f64, v0: f64, v1: f64, d0: f64, d1: f64, t: f64) -> f64 {
@@ -373,6 +516,7 @@ fn turning_angle_deg(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
 fn split_pieces(c: &Contour) -> Vec<Piece> {
     let p = &c.points;
     let n = p.len();
+    let closed = c.kind == ContourKind::Submerged;
     let mut breaks = vec![0usize];
     for k in 1..n - 1 {
         if turning_angle_deg(p[k - 1], p[k], p[k + 1]) > CORNER_ANGLE_DEG {
@@ -380,11 +524,21 @@ fn split_pieces(c: &Contour) -> Vec<Piece> {
         }
     }
     breaks.push(n - 1);
-    // The keel of a centre hull is a corner of the full section unless the contour leaves it
-    // horizontally (turning angle against the mirror image = twice the slope angle).
-    let keel_is_corner = c.kind == ContourKind::CentreHalf && {
-        let slope = (p[1][1] - p[0][1]).atan2(p[1][0] - p[0][0]).abs().to_degrees();
-        2.0 * slope > CORNER_ANGLE_DEG
+    // A loop starts at a corner if it has one (`closed_loop_from_corner`).
+    let joint_is_corner = closed && turning_angle_deg(p[n - 2], p[0], p[1]) > CORNER_ANGLE_DEG;
+    // The keel of a centre hull (and the top of a submerged centre body) is a corner of the full
+    // section unless the contour leaves it horizontally (turning angle against the mirror image
+    // = twice the slope angle).
+    let on_axis_corner = |a: [f64; 2], b: [f64; 2]| 2.0 * (b[1] - a[1]).atan2((b[0] - a[0]).abs()).abs().to_degrees() > CORNER_ANGLE_DEG;
+    let centre = matches!(c.kind, ContourKind::CentreHalf | ContourKind::CentreSubmerged);
+    let keel_is_corner = centre && on_axis_corner(p[0], p[1]);
+    let top_is_corner = c.kind == ContourKind::CentreSubmerged && on_axis_corner(p[n - 1], p[n - 2]);
+    // A smooth loop is one periodic piece: its joint gets the interior slope of its neighbours.
+    let periodic = closed && breaks.len() == 2 && !joint_is_corner;
+    let joint = |values: &dyn Fn(&[f64; 2]) -> f64| {
+        let h0 = (p[n - 1][0] - p[n - 2][0]).hypot(p[n - 1][1] - p[n - 2][1]);
+        let h1 = (p[1][0] - p[0][0]).hypot(p[1][1] - p[0][1]);
+        pchip_joint_slope(h0, h1, (values(&p[n - 1]) - values(&p[n - 2])) / h0, (values(&p[1]) - values(&p[0])) / h1)
     };
     let mut pieces = Vec::new();
     for w in breaks.windows(2) {
@@ -397,15 +551,32 @@ fn split_pieces(c: &Contour) -> Vec<Piece> {
         }
         let y: Vec<f64> = pts.iter().map(|q| q[0]).collect();
         let z: Vec<f64> = pts.iter().map(|q| q[1]).collect();
-        let smooth_keel = a == 0 && c.kind == ContourKind::CentreHalf && !keel_is_corner;
-        // By symmetry a smooth keel has a horizontal tangent.
-        let dz = pchip_slopes(&t, &z, if smooth_keel { Some(0.0) } else { None });
-        let mut dy = pchip_slopes(&t, &y, None);
+        // By symmetry a smooth keel (and a smooth top of a centre body) has a horizontal tangent.
+        let smooth_keel = a == 0 && centre && !keel_is_corner;
+        let smooth_top = b == n - 1 && c.kind == ContourKind::CentreSubmerged && !top_is_corner;
+        let (dz, mut dy) = if periodic {
+            let (sz, sy) = (joint(&|q| q[1]), joint(&|q| q[0]));
+            (pchip_slopes(&t, &z, Some(sz), Some(sz)), pchip_slopes(&t, &y, Some(sy), Some(sy)))
+        } else {
+            (pchip_slopes(&t, &z, smooth_keel.then_some(0.0), smooth_top.then_some(0.0)), pchip_slopes(&t, &y, None, None))
+        };
         if smooth_keel && pts.len() > 2 {
             dy[0] = 1.0;
         }
-        let cluster_start = a != 0 || c.kind == ContourKind::Demihull || keel_is_corner;
-        pieces.push(Piece { t, y, z, dy, dz, cluster_start, cluster_end: true });
+        if smooth_top && pts.len() > 2 {
+            dy[pts.len() - 1] = -1.0;
+        }
+        let cluster_start = match c.kind {
+            ContourKind::Demihull => true,
+            ContourKind::Submerged => a != 0 || joint_is_corner,
+            _ => a != 0 || keel_is_corner,
+        };
+        let cluster_end = match c.kind {
+            ContourKind::CentreHalf | ContourKind::Demihull => true,
+            ContourKind::Submerged => b != n - 1 || joint_is_corner,
+            ContourKind::CentreSubmerged => b != n - 1 || top_is_corner,
+        };
+        pieces.push(Piece { t, y, z, dy, dz, cluster_start, cluster_end });
     }
     pieces
 }
@@ -499,7 +670,8 @@ impl Panels {
             let c = &geom.contours[ci];
             let mut prev = add_node(&mut nodes, c.points[0]);
             let first = prev;
-            for piece in pieces {
+            let closed = c.kind == ContourKind::Submerged;
+            for (pi, piece) in pieces.iter().enumerate() {
                 let m = ((n_target as f64) * piece.length() / total).round().max(1.0) as usize;
                 let m = if piece.t.len() > 2 { m.max(2) } else { m };
                 let m = div(even(m));
@@ -507,7 +679,8 @@ impl Panels {
                     let s = piece.length() * grade(k as f64 / m as f64, piece.cluster_start, piece.cluster_end);
                     let q = if k == m { [piece.y[piece.y.len() - 1], piece.z[piece.z.len() - 1]] } else { piece.eval(s) };
                     let q = [q[0], q[1].min(0.0)];
-                    let id = add_node(&mut nodes, q);
+                    // a closed loop ends on its first node
+                    let id = if closed && k == m && pi == pieces.len() - 1 { first } else { add_node(&mut nodes, q) };
                     let p = make_panel(&nodes, prev, id);
                     if !(p.length > 0.0) || !p.length.is_finite() {
                         return Err(CoreError::Geometry(format!("contour {ci}: panelling produced a degenerate panel")));
@@ -518,18 +691,17 @@ impl Panels {
             }
             let last = prev;
             // Lid on z = 0 closing the contour: centre hull from the waterline point to y = 0,
-            // demihull between its two waterline points; graded towards the body.
+            // demihull between its two waterline points; graded towards the body. Submerged
+            // contours have neither.
             let (la, lb, both) = match c.kind {
                 ContourKind::CentreHalf => (nodes[last], [0.0, 0.0], false),
                 ContourKind::Demihull => (nodes[last], nodes[first], true),
+                ContourKind::CentreSubmerged | ContourKind::Submerged => continue,
             };
-            match c.kind {
-                ContourKind::CentreHalf => waterline.push(nodes[last]),
-                ContourKind::Demihull => {
-                    waterline.push(nodes[first]);
-                    waterline.push(nodes[last]);
-                }
+            if c.kind == ContourKind::Demihull {
+                waterline.push(nodes[first]);
             }
+            waterline.push(nodes[last]);
             if opts.lid {
                 let len = (lb[0] - la[0]).abs();
                 let m = div(even((((n_target as f64) * len / total) * LID_PANEL_FRACTION).round().max(3.0) as usize));

@@ -74,6 +74,10 @@ pub struct DiffractionResult {
     pub haskind: [C64; 3],
     /// phi_D at the waterline points (same order as the radiation potentials).
     pub waterline_potential: Vec<C64>,
+    /// Far-field amplitude of the scattered (diffracted) wave, [port (+y), starboard (-y)]: for
+    /// a beam-sea wave travelling to +y at zero speed (k = omega^2/g) the reflection coefficient
+    /// is the starboard one and the transmission coefficient 1 + the port one.
+    pub far_field: [C64; 2],
     pub sources_port: Vec<C64>,
     pub sources_starboard: Vec<C64>,
 }
@@ -84,6 +88,10 @@ pub struct FrequencyResult {
     /// Body panels (port side, all contours) of the panelling that produced this result: the
     /// requested one, or a refined one where the energy check failed on it.
     pub body_panels: usize,
+    /// Richardson-extrapolated (2 X(N) - X(N/2)); false for a panelling solved without a
+    /// partner, and where `SectionSolver::solve` fell back on the N-panel solution alone (a
+    /// sharp resonance, see there).
+    pub extrapolated: bool,
     pub radiation: RadiationResult,
     pub diffraction: Vec<DiffractionResult>,
 }
@@ -592,13 +600,22 @@ impl CloseFit {
             let wo = eval(&asm.pot_wl_anti, nw, &xa, 2 + w);
             let mut wlp: Vec<C64> = (0..nw).map(|i| we[i] + wo[i]).collect();
             wlp.extend((0..nw).map(|i| we[i] - wo[i]));
-            let sp = (0..m).map(|k| xs[(k, 1 + w)] + xa[(k, 2 + w)]).collect();
-            let ss = (0..m).map(|k| xs[(k, 1 + w)] - xa[(k, 2 + w)]).collect();
+            let sp: Vec<C64> = (0..m).map(|k| xs[(k, 1 + w)] + xa[(k, 2 + w)]).collect();
+            let ss: Vec<C64> = (0..m).map(|k| xs[(k, 1 + w)] - xa[(k, 2 + w)]).collect();
+            // as the radiated waves, with the sources of port panels and of their mirrors
+            let scale = 2.0 * PI * omega / g;
+            let (mut plus, mut minus) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
+            for k in 0..m {
+                let t = far_t[k];
+                plus += sp[k] * t + ss[k] * t.conj();
+                minus += ss[k] * t + sp[k] * t.conj();
+            }
             diffraction.push(DiffractionResult {
                 froude_krylov: fk,
                 direct: fd,
                 haskind: fh,
                 waterline_potential: wlp,
+                far_field: [plus * scale, minus * scale],
                 sources_port: sp,
                 sources_starboard: ss,
             });
@@ -614,6 +631,7 @@ impl CloseFit {
         let out = FrequencyResult {
             omega,
             body_panels: nb,
+            extrapolated: false,
             radiation: RadiationResult {
                 added_mass,
                 damping,
@@ -663,6 +681,7 @@ fn result_is_finite(r: &FrequencyResult) -> bool {
                 && d.direct.iter().all(c)
                 && d.haskind.iter().all(c)
                 && d.waterline_potential.iter().all(c)
+                && d.far_field.iter().all(c)
                 && d.sources_port.iter().all(c)
                 && d.sources_starboard.iter().all(c)
         })
@@ -717,6 +736,19 @@ fn energy_mismatch(r: &RadiationResult, omega: f64, size: f64, strict_sign: bool
     })
 }
 
+/// The energy check without its floor as a tolerance: every diagonal damping whose value or flux
+/// exceeds the floor (`ENERGY_FLOOR` w S_j) within `ENERGY_RELATIVE_TOLERANCE` of its flux. What
+/// an N-panel solution must meet to stand in for a failed extrapolation (`SectionSolver::solve`).
+fn balances_its_energy(r: &RadiationResult, omega: f64, size: f64) -> bool {
+    let a = &r.added_mass;
+    let scale = [a[0][0].abs(), a[1][1].abs(), a[2][2].abs().max(size * size * a[0][0].abs())];
+    (0..3).all(|j| {
+        let (b, flux) = (r.damping[j][j], r.energy_flux[j]);
+        let big = b.abs().max(flux);
+        big <= ENERGY_FLOOR * omega * scale[j] || (b - flux).abs() <= ENERGY_RELATIVE_TOLERANCE * big
+    })
+}
+
 /// A diagonal damping that passed the energy check while negative is zero to the method's
 /// resolution: return it as 0, so no negative diagonal damping leaves the solver.
 fn clamp_negative_damping(mut r: FrequencyResult) -> FrequencyResult {
@@ -727,6 +759,23 @@ fn clamp_negative_damping(mut r: FrequencyResult) -> FrequencyResult {
         }
     }
     r
+}
+
+/// Largest relative difference of the N- and N/2-panel solutions' diagonal added masses at the
+/// finest panelling tried (512 by default) that Richardson extrapolation still treats as O(1/N)
+/// (see `outside_asymptotic_regime`): 1-3 % at the default 32 panels on semicircles and boxes,
+/// halving with every doubling; 1.5 % at 512 for the slowly converging small-waterplane section
+/// of the tests (whose dampings converge slowly, its added masses do not); 10 % and more beside
+/// the gap resonances of twin boxes.
+pub const RICHARDSON_DISAGREEMENT: f64 = 0.05;
+
+/// True where the N- and N/2-panel solutions differ in a diagonal added mass by more than
+/// `RICHARDSON_DISAGREEMENT` of the larger: there they are not in the O(1/N) regime (a sharp
+/// resonance, whose frequency moves with N, puts the reactive peak of one where the other has
+/// none) and 2 X(N) - X(N/2) estimates nothing.
+fn outside_asymptotic_regime(fine: &RadiationResult, coarse: &RadiationResult) -> bool {
+    let (a, ac) = (&fine.added_mass, &coarse.added_mass);
+    (0..3).any(|j| (a[j][j] - ac[j][j]).abs() > RICHARDSON_DISAGREEMENT * a[j][j].abs().max(ac[j][j].abs()))
 }
 
 /// Richardson extrapolation of an O(1/N) quantity from N (fine) and N/2 (coarse) panels.
@@ -782,11 +831,28 @@ impl Panelling {
 
     /// Radiation and diffraction at one frequency (extrapolated when enabled), unchecked.
     pub fn solve(&self, omega: f64, waves: &[Wave], rho: f64, g: f64) -> Result<FrequencyResult, CoreError> {
+        self.solve_with_fine(omega, waves, rho, g, false).map(|(r, _)| r)
+    }
+
+    /// `solve`, and if `keep_fine` and with Richardson extrapolation, the N-panel solution alone
+    /// with whether it and the N/2 one are outside the asymptotic regime (`outside_asymptotic_regime`).
+    fn solve_with_fine(
+        &self,
+        omega: f64,
+        waves: &[Wave],
+        rho: f64,
+        g: f64,
+        keep_fine: bool,
+    ) -> Result<(FrequencyResult, Option<(FrequencyResult, bool)>), CoreError> {
         let mut r = self.fine.solve(omega, waves, rho, g)?;
+        let mut fine = None;
         if let Some(c) = &self.coarse {
             let rc = c.solve(omega, waves, rho, g)?;
             if rc.radiation.waterline_potential[0].len() != r.radiation.waterline_potential[0].len() {
                 return Err(CoreError::Numerical("Richardson panellings disagree on the waterline points".into()));
+            }
+            if keep_fine {
+                fine = Some((r.clone(), outside_asymptotic_regime(&r.radiation, &rc.radiation)));
             }
             for i in 0..3 {
                 for j in 0..3 {
@@ -803,11 +869,31 @@ impl Panelling {
                 rich_vec(&mut d.direct, &dc.direct);
                 rich_vec(&mut d.haskind, &dc.haskind);
                 rich_vec(&mut d.waterline_potential, &dc.waterline_potential);
+                rich_vec(&mut d.far_field, &dc.far_field);
             }
+            r.extrapolated = true;
         }
-        Ok(r)
+        Ok((r, fine))
     }
 
+    /// The N-panel solution alone as a result of this panelling: its body potentials carried to
+    /// the Richardson quadrature's N/2-panel nodes too, each the length-weighted mean over the
+    /// two N-panel panels it spans (its nodes are every other node of the N-panel panelling),
+    /// so that the quadrature's sums 2 S(N) - S(N/2) are the N-panel sums S(N) to O(h^2).
+    fn fine_on_quadrature(&self, mut fine: FrequencyResult) -> Option<FrequencyResult> {
+        let coarse = self.coarse.as_ref()?;
+        let (nb, nc) = (self.fine.n_body(), coarse.n_body());
+        if 2 * nc != nb {
+            return None;
+        }
+        let len: Vec<f64> = self.fine.panels.body.iter().map(|p| p.length).collect();
+        for (j, pot) in fine.radiation.body_potential.iter_mut().enumerate() {
+            let port: Vec<C64> = (0..nc).map(|i| (pot[2 * i] * len[2 * i] + pot[2 * i + 1] * len[2 * i + 1]) / (len[2 * i] + len[2 * i + 1])).collect();
+            pot.extend(port.iter().copied());
+            pot.extend(port.iter().map(|p| p * DOF_SIGN[j]));
+        }
+        Some(fine)
+    }
     /// The infinite-frequency problem (see `CloseFit::solve_infinite`), extrapolated like `solve`.
     pub fn infinite_frequency(&self, rho: f64) -> Result<InfiniteFrequencyResult, CoreError> {
         check_positive("rho", rho)?;
@@ -888,6 +974,10 @@ impl SectionSolver {
     pub fn panels(&self) -> &Panels {
         &self.base().fine.panels
     }
+    /// The validated contours (oriented; closed loops repeat their first point).
+    pub fn geometry(&self) -> &SectionGeometry {
+        &self.geom
+    }
     pub fn n_body(&self) -> usize {
         self.base().n_body()
     }
@@ -910,22 +1000,51 @@ impl SectionSolver {
     /// `energy_mismatch`), the frequency is solved again with doubled body panels, up to
     /// `PanelOptions::max_body_panels` (beyond the validated range only with
     /// `PanelOptions::refine_short_waves`); if none passes, a `CoreError::Numerical` names the dof,
-    /// the values and the panel counts tried. `FrequencyResult::body_panels` says which
+    /// the values and the panel counts tried. In the validated range a frequency that no
+    /// extrapolation passes but whose N-panel solution alone passes (a sharp resonance of the gap
+    /// between twin hulls, whose frequency moves with N) is answered by the finest such N-panel
+    /// solution (`FrequencyResult::extrapolated` false). `FrequencyResult::body_panels` says which
     /// panelling answered. Without the lid (irregular frequencies kept by the caller's choice)
     /// the check is not acted on.
     pub fn solve(&self, omega: f64, waves: &[Wave], rho: f64, g: f64) -> Result<FrequencyResult, CoreError> {
-        let strict = omega * omega * self.geom.waterline_beam() / (2.0 * g) <= VALIDATED_NU_HALF_BEAM;
+        let strict = omega * omega * self.geom.reference_breadth() / (2.0 * g) <= VALIDATED_NU_HALF_BEAM;
         let levels = if strict || self.opts.refine_short_waves { self.levels.len() } else { 1 };
         let mut tried = Vec::new();
+        let mut last = None;
         for level in 0..levels {
             let p = self.panelling(level)?;
-            let r = p.solve(omega, waves, rho, g)?;
+            let (r, fine) = p.solve_with_fine(omega, waves, rho, g, strict)?;
             if !self.opts.lid {
                 return Ok(r);
             }
             match energy_mismatch(&r.radiation, omega, self.geom.scale, strict) {
                 None => return Ok(clamp_negative_damping(r)),
                 Some(m) => tried.push((p.n_body(), m)),
+            }
+            last = Some((p, fine));
+        }
+        // Richardson extrapolation assumes the asymptotic O(1/N) regime. A sharp resonance (the
+        // gap between twin hulls) leaves it: its frequency moves with N, so 2 X(N) - X(N/2) is no
+        // solution at all near it, while the N-panel solution itself still carries its radiated
+        // energy; beside the resonance the zeros of the radiation move with N as well, and the
+        // extrapolated damping comes out slightly negative. Where no extrapolation passed, the
+        // finest N-panel solution answers: only in the validated range, where the panels resolve
+        // the radiated waves (beyond it the N-panel energy balance alone would not show an
+        // unresolved wave); only where the finest N and N/2 still disagree in an added mass, or
+        // the extrapolation failed on the sign of a damping that meets its flux (a slowly
+        // converging damping that misses its flux is no resonance: its extrapolation is right to
+        // refuse); and where the N-panel damping balances its energy flux without the floor's
+        // allowance, and is not negative.
+        let stands_in = |f: &FrequencyResult| {
+            energy_mismatch(&f.radiation, omega, self.geom.scale, strict).is_none() && balances_its_energy(&f.radiation, omega, self.geom.scale)
+        };
+        let m = tried[tried.len() - 1].1;
+        let sign_only = (m.damping - m.flux).abs() <= m.tolerance;
+        if let Some((p, Some((f, disagree)))) = last {
+            if (disagree || sign_only) && stands_in(&f) {
+                if let Some(f) = p.fine_on_quadrature(f) {
+                    return Ok(clamp_negative_damping(f));
+                }
             }
         }
         let (n_last, m) = tried[tried.len() - 1];

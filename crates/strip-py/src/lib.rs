@@ -8,6 +8,7 @@ use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use strip_core::thin_ship::{self, CentreplaneGrid, ThinShipError};
+use strip_core::geometry::ContourKind;
 use strip_core::{
     factor_solve_only, prepare_sections, prepare_sections_with, solve_many, solve_radiation_grid, CoreError, FrequencyResult,
     InfiniteFrequencyResult, PanelOptions, Quadrature, SectionSolver, StationGrid, Wave, MAX_BODY_PANELS,
@@ -126,6 +127,8 @@ fn solve_sections<'py>(
     let mut fd = Array4::<C64>::from_elem((ns, nf, nw, 3), z);
     let mut fh = Array4::<C64>::from_elem((ns, nf, nw, 3), z);
     let mut dp = Array4::<C64>::from_elem((ns, nf, nw, np), z);
+    let mut dff = Array4::<C64>::from_elem((ns, nf, nw, 2), z);
+    let mut extrapolated = Array2::<bool>::from_elem((ns, nf), false);
     let mut wy = Array2::<f64>::zeros((ns, np));
     let mut wvalid = Array2::<bool>::from_elem((ns, np), false);
     let mut used = Array2::<i64>::zeros((ns, nf));
@@ -155,6 +158,7 @@ fn solve_sections<'py>(
         for (f, r) in rs.iter().enumerate() {
             let rad = &r.radiation;
             used[(s, f)] = r.body_panels as i64;
+            extrapolated[(s, f)] = r.extrapolated;
             // source strengths of a refined panelling do not fit the requested one's panels
             let refined = r.body_panels != solver.n_body();
             if refined {
@@ -187,6 +191,8 @@ fn solve_sections<'py>(
                 for (p, v) in d.waterline_potential.iter().enumerate() {
                     dp[(s, f, w, p)] = *v;
                 }
+                dff[(s, f, w, 0)] = d.far_field[0];
+                dff[(s, f, w, 1)] = d.far_field[1];
                 for k in (0..m).filter(|_| !refined) {
                     sp[(f, w, k)] = d.sources_port[k];
                     ss[(f, w, k)] = d.sources_starboard[k];
@@ -222,6 +228,8 @@ fn solve_sections<'py>(
     d.set_item("diffraction_force", fd.into_pyarray(py))?;
     d.set_item("diffraction_force_haskind", fh.into_pyarray(py))?;
     d.set_item("diffraction_potential", dp.into_pyarray(py))?;
+    d.set_item("diffraction_far_field", dff.into_pyarray(py))?;
+    d.set_item("extrapolated", extrapolated.into_pyarray(py))?;
     d.set_item("waterline_y", wy.into_pyarray(py))?;
     d.set_item("waterline_valid", wvalid.into_pyarray(py))?;
     d.set_item("source_strength", src_list)?;
@@ -477,8 +485,19 @@ fn section_panels<'py>(
         l[(k, 3)] = p.b[1];
     }
     let wl: Vec<f64> = solver.waterline_points().iter().map(|p| p[0]).collect();
+    let kinds = PyList::empty(py);
+    for c in &solver.geometry().contours {
+        kinds.append(match c.kind {
+            ContourKind::CentreHalf => "centre_half",
+            ContourKind::Demihull => "demihull",
+            ContourKind::CentreSubmerged => "centre_submerged",
+            ContourKind::Submerged => "submerged",
+        })?;
+    }
     let d = PyDict::new(py);
     d.set_item("waterline_y", Array1::from(wl).into_pyarray(py))?;
+    d.set_item("contour_kind", kinds)?;
+    d.set_item("reference_breadth", solver.geometry().reference_breadth())?;
     d.set_item("body", a.into_pyarray(py))?;
     d.set_item("lid", l.into_pyarray(py))?;
     Ok(d)

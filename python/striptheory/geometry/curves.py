@@ -105,12 +105,16 @@ def at_girth_fraction(contour, u):
 
 
 def cut_half_contour(c, h):
-    """Wetted part (keel -> waterline) of a half contour, or None if dry, or 'reenters'."""
+    """Wetted part (keel -> waterline) of a half contour, or None if dry, or 'reenters'. A half
+    contour that ends on the centreline wholly below the waterline is a submerged centre body:
+    returned whole with the kind, ``("centre_submerged", contour)``."""
     z = c[:, 1]
     if z[0] >= h:
         return None
     above = np.flatnonzero(z >= h)
     if above.size == 0:
+        if len(c) > 2 and c[-1, 0] == 0.0:
+            return "centre_submerged", c.copy()
         return np.vstack([c, [[c[-1, 0], h]]])   # only reached if the deck is within tolerance
     k = above[0]
     t = (h - z[k - 1]) / (z[k] - z[k - 1])
@@ -121,14 +125,29 @@ def cut_half_contour(c, h):
     return wet
 
 
+def closed_loop(c) -> np.ndarray:
+    """A loop's points without a repeated first point (given closed or not)."""
+    return c[:-1] if len(c) > 3 and np.allclose(c[0], c[-1]) else c
+
+
+def loop_from_lowest(loop) -> np.ndarray:
+    """A loop (not repeating its first point) closed again, from its lowest point (the lowest, then
+    innermost): neighbouring stations' loops then start alike (ruled surfaces, resampling)."""
+    k = int(np.lexsort((loop[:, 0], loop[:, 1]))[0])
+    rolled = np.roll(loop, -k, axis=0)
+    return np.vstack([rolled, rolled[:1]])
+
+
 def cut_demihull_loop(c, h):
-    """Wetted part of a closed demihull loop, inner waterline point -> outer one."""
-    loop = c[:-1] if np.allclose(c[0], c[-1]) else c
+    """Wetted part of a closed demihull loop, inner waterline point -> outer one; None if dry,
+    'reenters' for more than one wetted stretch. A loop wholly below the waterline is a
+    submerged body: ``("submerged", closed loop from its lowest point)``."""
+    loop = closed_loop(c)
     z = loop[:, 1]
     if np.all(z >= h):
         return None
     if np.all(z < h):
-        return "reenters"
+        return "submerged", loop_from_lowest(loop)
     start = int(np.flatnonzero(z >= h)[0])
     loop = np.roll(loop, -start, axis=0)
     loop = np.vstack([loop, loop[:1]])

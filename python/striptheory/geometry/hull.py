@@ -15,6 +15,13 @@ the hull frame, given up to the deck:
 * a *demihull contour* lies entirely at y > 0 (one hull of a catamaran or SWATH) and is a closed loop;
   the starboard demihull is its mirror image.
 
+Closed contours (demihull loops, and half contours that end on the centreline again) may lie wholly
+below the waterline: a SWATH's pod ahead of and behind its strut, a bulb ahead of the stem. The cut
+gives them whole as submerged contours (no waterplane, no waterline points). Only open half contours
+(keel to deck edge) must keep their deck above the waterline, and the hull must pierce the surface
+at some station. A half contour closed by a deck line back to the centreline counts as closed: if a
+draught puts that deck under water the station is a submerged body.
+
 The surface inside a station is the polygon through its points. Sectional quantities are integrated
 along x through the not-a-knot cubic spline of their station values: exact for cubics, fourth-order
 on smooth hulls, and, unlike Simpson's rule on uneven spacing, practically unchanged by extra or
@@ -40,6 +47,7 @@ from striptheory.geometry.curves import (
     DEFAULT_POINTS_PER_CONTOUR,
     REL_TOL,
     at_girth_fraction,
+    closed_loop,
     cut_demihull_loop,
     cut_half_contour,
     drop_repeated_points,
@@ -82,6 +90,7 @@ class UnderwaterStation:
     girth: float          #: wetted girth, both sides, m
     waterline_inertia: float  #: transverse second moment of the waterline breadth about y = 0, m^3
     waterline_y: tuple = ()   #: port-side waterline points y (m): one per half contour, two per demihull
+    kinds: tuple = ()         #: per contour: "centre_half", "demihull", "submerged", "centre_submerged"
 
 
 # --------------------------------------------------------------------------------------------
@@ -144,9 +153,14 @@ class Hull:
             raise InputError(f"{where}length (Lpp) must be positive, got {length}")
         self.stations = [self._validated_station(i, xi, entry, where, self.length)
                          for i, (xi, entry) in enumerate(zip(x, stations))]
-        tops = [max(c[:, 1].max() for c in st) for st in self.stations]
-        self.depth = float(min(tops))
-        self._deck = np.array(tops)
+        # Open contours (a half contour up to its deck edge) must keep their deck above water;
+        # closed ones (demihull loops, pods, half contours closed on the centreline) may be
+        # wholly submerged (module doc).
+        self._top = np.array([max(c[:, 1].max() for c in st) for st in self.stations])
+        self._deck = np.array([max((c[:, 1].max() for c in st if not self._is_closed(c)), default=np.inf)
+                               for st in self.stations])
+        finite = np.isfinite(self._deck)
+        self.depth = float(self._deck[finite].min() if finite.any() else self._top.max())
         self.has_transom = self._max_breadth(0) > 0.0
         self.x_transom = float(x[0]) if self.has_transom else None
 
@@ -203,6 +217,11 @@ class Hull:
     @staticmethod
     def _is_half(contour) -> bool:
         return contour[0, 0] == 0.0
+
+    @staticmethod
+    def _is_closed(contour) -> bool:
+        """A demihull loop, or a half contour that ends on the centreline again."""
+        return contour[0, 0] != 0.0 or (len(contour) > 2 and contour[-1, 0] == 0.0)
 
     # -- constructors -------------------------------------------------------------------------
 
@@ -365,10 +384,20 @@ class Hull:
                              f"waterline at z = {h[i]:g} m at station {i} (x = {self.x[i]:g} m), above "
                              f"its deck at z = {self._deck[i]:g} m; expected a waterline below the "
                              f"depth ({self.depth:g} m)")
+        # (a waterline at the highest point, the deck of a catamaran given as closed loops, is
+        # still the hull's depth)
+        if np.all(h > self._top + REL_TOL * self.length):
+            raise InputError(f"{where}{self.name}: draught {draught:g} m (trim {trim:g} m) puts the "
+                             f"waterline above every station (the highest reaches z = {self._top.max():g} m): "
+                             f"the hull would be wholly submerged; expected a waterline below the "
+                             f"depth ({self.depth:g} m)")
         return h
 
     def _cut_station(self, i, h):
-        """Wetted polylines of station i (hull frame) and their kinds for waterline height h."""
+        """Wetted polylines of station i (hull frame) for waterline height h, with their kinds
+        (striptheory.geometry.section): "centre_half" and "demihull" are cut at the waterline,
+        "submerged" loops (closed: their first point repeated) and "centre_submerged" half
+        contours are wholly below it."""
         out = []
         for j, c in enumerate(self.stations[i]):
             wet = cut_half_contour(c, h) if self._is_half(c) else cut_demihull_loop(c, h)
@@ -379,7 +408,8 @@ class Hull:
                 raise GeometryError(f"{where}station {i} (x = {self.x[i]:g} m), contour {j}: the contour "
                                     f"comes back below the waterline z = {h:g} m after leaving it; "
                                     f"expected one wetted stretch per contour")
-            out.append((self._is_half(c), wet))
+            kind, wet = wet if isinstance(wet, tuple) else ("centre_half" if self._is_half(c) else "demihull", wet)
+            out.append((kind, wet))
         return out
 
     def underwater_sections(self, draught: float, trim: float = 0.0,
@@ -391,19 +421,21 @@ class Hull:
         h_all = self._check_draught(draught, trim)
         result = []
         for i, h in enumerate(h_all):
-            contours, area, moment, girth, beam, inertia, wl_y = [], 0.0, 0.0, 0.0, 0.0, 0.0, []
+            contours, area, moment, girth, beam, inertia, wl_y, kinds = [], 0.0, 0.0, 0.0, 0.0, 0.0, [], []
             lowest, wets = h, []
-            for half, wet in self._cut_station(i, h):
-                if half:
+            for kind, wet in self._cut_station(i, h):
+                if kind == "centre_half":
                     closed = np.vstack([wet, [[0.0, h]]])
                     y_wl = wet[-1, 0]
                     b, inert = 2 * y_wl, (2.0 / 3.0) * y_wl**3
                     wl_y.append(float(y_wl))
-                else:
+                elif kind == "demihull":
                     closed = wet
                     y_in, y_out = wet[0, 0], wet[-1, 0]
                     b, inert = 2 * (y_out - y_in), (2.0 / 3.0) * (y_out**3 - y_in**3)
                     wl_y.extend([float(y_in), float(y_out)])
+                else:               # submerged: no waterplane
+                    closed, b, inert = wet, 0.0, 0.0
                 a_half, _, cz = polygon_area_centroid(closed)
                 a_half = abs(a_half)
                 if a_half <= REL_TOL**2 * self.length**2 and b <= REL_TOL * self.length:
@@ -414,12 +446,18 @@ class Hull:
                 beam += b
                 inertia += inert
                 lowest = min(lowest, float(wet[:, 1].min()))
-                sec = (wet if n_points is None else resample_polyline(wet, n_points)) - np.array([0.0, h])
-                sec[-1, 1] = 0.0
-                if not half:
+                surface = kind in ("centre_half", "demihull")
+                sec = wet if n_points is None else resample_polyline(wet, n_points, waterline_end=surface)
+                sec = sec - np.array([0.0, h])
+                if kind == "submerged":
+                    sec = closed_loop(sec)          # the core closes a loop itself
+                if surface:
+                    sec[-1, 1] = 0.0
+                if kind == "demihull":
                     sec[0, 1] = 0.0
                 contours.append(sec)
                 wets.append(wet)
+                kinds.append(kind)
             if contours and n_points is not None:
                 self._check_solvable(i, h, contours, wets)
             cz_sec = moment / area - h if area > 0 else 0.0
@@ -427,7 +465,7 @@ class Hull:
                 index=i, x=float(self.x[i]), contours=contours, beam=float(beam),
                 draught=float(h - lowest), area=float(area), waterline_z=float(h),
                 centroid_z=float(cz_sec), girth=float(girth), waterline_inertia=float(inertia),
-                waterline_y=tuple(wl_y)))
+                waterline_y=tuple(wl_y), kinds=tuple(kinds)))
         return result
 
     def _check_solvable(self, i, h, contours, wets):
@@ -519,9 +557,11 @@ class Hull:
         """Both sides' area of the ruled surface joining neighbouring stations' wetted contours."""
         h_all = self.waterline_heights(draught, trim)
         uniform = np.linspace(0.0, 1.0, n_girth + 1)
-        pieces = []
+        pieces, kinds = [], []
         for i, h in enumerate(h_all):
-            wet = [w for _, w in self._cut_station(i, h)]
+            cut = self._cut_station(i, h)
+            wet = [w for _, w in cut]
+            kinds.append([k for k, _ in cut])
             if not wet:
                 # dry or zero-breadth station: its wetted trace is the centreline below the waterline
                 keel = min(float(c[:, 1].min()) for c in self.stations[i])
@@ -531,8 +571,9 @@ class Hull:
         for i in range(len(self.x) - 1):
             a, b = pieces[i], pieces[i + 1]
             dx = self.x[i + 1] - self.x[i]
-            if len(a) != len(b):
-                # contours appear or vanish (demihull meeting a strut): fall back to girth x spacing
+            if len(a) != len(b) or kinds[i] != kinds[i + 1]:
+                # contours appear, vanish or change kind (a SWATH's pod meeting its strut): fall
+                # back to girth x spacing
                 total += 0.5 * dx * sum(polyline_length(p) for p in a + b)
                 continue
             for ca, cb in zip(a, b):
@@ -558,8 +599,10 @@ class Hull:
         if not (np.isfinite(mass) and mass > 0):
             raise InputError(f"{where}mass = {mass!r} kg; expected a positive mass")
         keel = min(min(c[:, 1].min() for c in st) for st in self.stations)
-        # Highest mean draught that keeps every station's waterline below its deck.
-        top = float(np.min(self._deck + trim * (self.x - 0.5 * self.length) / self.length))
+        # Highest mean draught that keeps every station's waterline below its deck (a hull of
+        # closed contours only: below its highest point).
+        deck = self._deck if np.isfinite(self._deck).any() else np.full(self.x.shape, self._top.max())
+        top = float(np.min(deck + trim * (self.x - 0.5 * self.length) / self.length))
         target = mass / rho
 
         def volume(t):

@@ -1,9 +1,20 @@
 """Two-dimensional sections: the contours a station's hydrodynamics is solved on.
 
 Section frame: y to port, z up, z = 0 the local calm waterline, fluid below (SI units, m).
-A contour that starts on y = 0 is the port half of a centre hull, given from the keel up to the
-waterline; a contour entirely in y > 0 is an off-centre demihull, given as its full contour from
-one waterline point to the other. Every contour is mirrored about y = 0 by the solver.
+Four kinds of contour (``Section.kinds``), each mirrored about y = 0 by the solver:
+
+* ``"centre_half"``: starts on y = 0 at the keel and ends on the waterline: the port half of a
+  centre hull;
+* ``"demihull"``: entirely in y > 0, from one waterline point round its bottom to the other: one
+  hull of a catamaran, or a SWATH's strut with its pod;
+* ``"submerged"``: a closed loop entirely in y > 0 and below the waterline (a SWATH's pod beyond
+  its strut), given with or without repeating its first point;
+* ``"centre_submerged"``: starts and ends on y = 0 below the waterline: the port half of a
+  submerged body on the centreline (a bulb ahead of the stem, a fin body).
+
+Any mix of them makes a section (a SWATH station, a catamaran with a centre bulb); only contours
+through the surface have waterline points and an irregular-frequency lid (a submerged contour has
+no interior free surface, hence no irregular frequencies).
 
 The core validates the contours (every bad point is a GeometryError naming contour, point and
 value) and places its own panels on a smooth interpolant of the given points that keeps corners
@@ -56,6 +67,8 @@ class Section:
         # Validation and panelling by the core; keeps the waterline points it will use.
         pan = _core.section_panels(list(self._contours), None, True)
         self._waterline_y = np.asarray(pan["waterline_y"], dtype=float)
+        self._kinds = tuple(pan["contour_kind"])
+        self._reference_breadth = float(pan["reference_breadth"])
 
     @classmethod
     def from_points(cls, y, z) -> "Section":
@@ -72,19 +85,45 @@ class Section:
         return self._contours
 
     @property
+    def kinds(self) -> tuple[str, ...]:
+        """The kind of each contour (module doc): "centre_half", "demihull", "submerged" or
+        "centre_submerged"."""
+        return self._kinds
+
+    @property
     def is_centre_hull(self) -> tuple[bool, ...]:
-        return tuple(bool(abs(c[0, 0]) <= 1e-9 * max(1.0, np.abs(c).max())) for c in self._contours)
+        """Per contour: True for a contour that starts on the centreline (a centre hull's or a
+        submerged centre body's port half)."""
+        return tuple(k.startswith("centre") for k in self._kinds)
+
+    @property
+    def pierces_surface(self) -> tuple[bool, ...]:
+        """Per contour: True for the contours through the waterline (centre hull, demihull)."""
+        return tuple(k in ("centre_half", "demihull") for k in self._kinds)
 
     @property
     def waterline_points(self) -> np.ndarray:
         """y (m) of the waterline points (z = 0) in result order: the port points (a centre hull's
-        waterline point; a demihull's two ends, inner first), then their starboard mirrors."""
+        waterline point; a demihull's two ends, inner first), then their starboard mirrors;
+        submerged contours have none."""
         return self._waterline_y.copy()
 
     @property
     def beam(self) -> float:
-        """Overall beam at the waterline (both sides), m."""
-        return float(2.0 * max(max(c[0, 0], c[-1, 0]) for c in self._contours))
+        """Overall beam at the waterline (both sides), m; 0 when every contour is submerged."""
+        ends = [max(c[0, 0], c[-1, 0]) for c, wet in zip(self._contours, self.pierces_surface) if wet]
+        return float(2.0 * max(ends, default=0.0))
+
+    @property
+    def breadth(self) -> float:
+        """Overall breadth of all contours (both sides), m."""
+        return float(2.0 * max(c[:, 0].max() for c in self._contours))
+
+    @property
+    def reference_breadth(self) -> float:
+        """The breadth that scales the section's frequency range (omega^2 B / 2 g): the waterline
+        beam, or for a section of submerged contours only their overall breadth, m (the core's)."""
+        return self._reference_breadth
 
     @property
     def draught(self) -> float:
@@ -95,8 +134,8 @@ class Section:
     def area(self) -> float:
         """Immersed area of the full (mirrored) section, m^2."""
         total = 0.0
-        for c, centre in zip(self._contours, self.is_centre_hull):
-            p = np.vstack([c, [[0.0, 0.0]]]) if centre else c
+        for c, kind in zip(self._contours, self._kinds):
+            p = np.vstack([c, [[0.0, 0.0]]]) if kind == "centre_half" else c
             y, z = p[:, 0], p[:, 1]
             total += 2.0 * abs(0.5 * np.sum(y * np.roll(z, -1) - np.roll(y, -1) * z))
         return float(total)

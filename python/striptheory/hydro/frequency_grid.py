@@ -299,7 +299,7 @@ class FrequencyGrids:
             if sec is None:
                 self.stations.append(None)
                 continue
-            beam = max(sec.beam, 1e-12)
+            beam = sec.reference_breadth      # a submerged-only section: its overall breadth
             girth = max(polyline_length(c) for c in sec.contours)
             nu_top = min(nu_hi, 2.0 * self.nu_half_beam_top / beam)
             x_top = np.log(self.g * nu_top)

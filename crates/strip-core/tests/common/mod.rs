@@ -39,3 +39,27 @@ pub fn deep_superellipse() -> Vec<[f64; 2]> {
 pub fn five_point() -> Vec<[f64; 2]> {
     vec![[0.0, -2.7483], [0.3475, -2.0931], [2.3793, -2.8039], [2.7014, -0.2129], [0.2373, 0.0]]
 }
+
+/// Port half of a circle of radius r centred on the centreline at depth h: n segments from its
+/// bottom (0, -h - r) round to its top (0, -h + r), a submerged centre body.
+pub fn submerged_half_circle(r: f64, h: f64, n: usize) -> Vec<[f64; 2]> {
+    let mut v: Vec<[f64; 2]> = (0..=n)
+        .map(|k| {
+            let t = -FRAC_PI_2 + std::f64::consts::PI * k as f64 / n as f64;
+            [r * t.cos(), -h + r * t.sin()]
+        })
+        .collect();
+    v[0][0] = 0.0;
+    v[n][0] = 0.0;
+    v
+}
+
+/// Closed loop (n points, not repeated) of a circle of radius r centred at (y, -h).
+pub fn circle_loop(r: f64, y: f64, h: f64, n: usize) -> Vec<[f64; 2]> {
+    (0..n)
+        .map(|k| {
+            let t = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
+            [y + r * t.cos(), -h + r * t.sin()]
+        })
+        .collect()
+}

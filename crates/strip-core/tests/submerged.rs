@@ -1,0 +1,217 @@
+//! Sections with fully submerged contours (a SWATH's pods, a bulb), and twin hulls, against
+//! physics that cannot be fooled: Ogilvie's (1963) equalities for a submerged circular cylinder,
+//! the image series of its infinite-frequency added mass, the deep limit rho pi R^2, energy
+//! conservation, reciprocity, Haskind, and the large-separation limit of two demihulls.
+
+use num_complex::Complex64 as C64;
+use std::f64::consts::{FRAC_PI_2, PI};
+use strip_core::*;
+
+mod common;
+use common::{box_half, circle_loop, submerged_half_circle};
+
+const RHO: f64 = 1025.0;
+const G: f64 = 9.81;
+
+fn fine(n: usize) -> PanelOptions {
+    PanelOptions { body_panels: Some(n), max_body_panels: n, ..PanelOptions::default() }
+}
+
+#[test]
+fn submerged_circle_heave_equals_sway_and_reflects_no_wave() {
+    // Ogilvie (1963): a circular cylinder under the free surface has a22 = a33 and b22 = b33 at
+    // every frequency, and a beam-sea wave passes it with no reflection (|T| = 1).
+    let a0 = RHO * PI;
+    for h in [1.5, 2.0, 4.0] {
+        let s = SectionSolver::new(&[submerged_half_circle(1.0, h, 40)], PanelOptions::default()).unwrap();
+        for nu in [0.05, 0.2, 0.5, 1.0, 2.0] {
+            let w = (nu * G).sqrt();
+            let r = s.solve(w, &[Wave { k: nu, heading: FRAC_PI_2 }], RHO, G).unwrap();
+            let (a, b) = (&r.radiation.added_mass, &r.radiation.damping);
+            assert!((a[0][0] - a[1][1]).abs() < 1e-3 * a[1][1], "h={h} nu={nu}: a22 {} vs a33 {}", a[0][0] / a0, a[1][1] / a0);
+            assert!((b[0][0] - b[1][1]).abs() < 1e-3 * b[1][1], "h={h} nu={nu}: b22 {} vs b33 {}", b[0][0], b[1][1]);
+            for j in 0..2 {
+                let flux = r.radiation.energy_flux[j];
+                assert!((b[j][j] - flux).abs() < 0.01 * flux, "h={h} nu={nu} dof {j}: damping {} vs energy flux {flux}", b[j][j]);
+            }
+            let d = &r.diffraction[0];
+            let reflection = d.far_field[1].norm();
+            let transmission = (C64::new(1.0, 0.0) + d.far_field[0]).norm();
+            assert!(reflection < 1e-3, "h={h} nu={nu}: reflection coefficient {reflection}");
+            assert!((transmission - 1.0).abs() < 1e-3, "h={h} nu={nu}: |T| = {transmission}");
+            for j in 0..2 {
+                let scale = d.direct[j].norm().max(d.froude_krylov[j].norm());
+                assert!((d.direct[j] - d.haskind[j]).norm() < 5e-3 * scale, "h={h} nu={nu} dof {j}: direct {} vs Haskind {}", d.direct[j], d.haskind[j]);
+            }
+        }
+    }
+}
+
+/// a_inf / (rho pi R^2) of a circle of radius R at depth h below phi = 0 (the infinite-frequency
+/// free surface): its image is the same circle above, the pair solved by successive images in
+/// bipolar coordinates, cosh alpha = h / R: 1 - 2 sum_{n>=1} (-1)^(n+1) sinh^2 alpha / sinh^2((n+1) alpha)
+/// (equal in heave and sway).
+fn image_series(h_over_r: f64) -> f64 {
+    let al = h_over_r.acosh();
+    let s: f64 = (1..200).map(|n| (if n % 2 == 1 { 1.0 } else { -1.0 }) * (al.sinh() / ((n + 1) as f64 * al).sinh()).powi(2)).sum();
+    1.0 - 2.0 * s
+}
+
+#[test]
+fn submerged_circle_infinite_frequency_added_mass_matches_the_image_series() {
+    let a0 = RHO * PI;
+    for h in [1.25, 1.5, 2.0, 4.0, 8.0] {
+        let exact = image_series(h);
+        let inf = SectionSolver::new(&[submerged_half_circle(1.0, h, 40)], fine(256)).unwrap().infinite_frequency(RHO).unwrap();
+        for j in 0..2 {
+            let v = inf.added_mass[j][j] / a0;
+            assert!((v / exact - 1.0).abs() < 2e-4, "h={h} dof {j}: a_inf {v} vs image series {exact}");
+        }
+        // the default panelling: within its O(1/N) error
+        let inf = SectionSolver::new(&[submerged_half_circle(1.0, h, 40)], PanelOptions::default()).unwrap().infinite_frequency(RHO).unwrap();
+        assert!((inf.added_mass[1][1] / a0 / exact - 1.0).abs() < 5e-3, "h={h}: default panelling {} vs {exact}", inf.added_mass[1][1] / a0);
+    }
+}
+
+#[test]
+fn deep_submerged_circle_added_mass_tends_to_rho_pi_r_squared() {
+    let a0 = RHO * PI;
+    let err = |h: f64, nu: f64| {
+        let s = SectionSolver::new(&[submerged_half_circle(1.0, h, 40)], fine(128)).unwrap();
+        let r = s.solve((nu * G).sqrt(), &[], RHO, G).unwrap().radiation;
+        (r.added_mass[1][1] / a0 - 1.0).abs().max((r.added_mass[0][0] / a0 - 1.0).abs())
+    };
+    for nu in [0.3, 1.0] {
+        let (e4, e32) = (err(4.0, nu), err(32.0, nu));
+        assert!(e32 < 2e-3, "nu={nu}: a/(rho pi R^2) - 1 = {e32} at depth 32 R");
+        assert!(e32 < e4, "nu={nu}: deeper must be closer to rho pi R^2: {e4} at 4 R, {e32} at 32 R");
+    }
+}
+
+/// A SWATH-like section: a strut (demihull through the surface) standing on a pod, and a second
+/// pod alone (submerged loop) further out; plus a submerged bulb on the centreline.
+fn swath_like() -> Vec<Vec<[f64; 2]>> {
+    let mut strut_pod = vec![[2.6, 0.0], [2.6, -2.0]];
+    // pod of radius 1 centred at (3, -3), from the strut's inner foot round below to its outer one
+    for k in 0..=24 {
+        let t = PI * (0.5 + 0.2) + (2.0 * PI - 0.4 * PI) * k as f64 / 24.0;
+        strut_pod.push([3.0 + t.cos(), -3.0 + t.sin()]);
+    }
+    strut_pod.push([3.4, 0.0]);
+    strut_pod.dedup();
+    vec![strut_pod, circle_loop(0.8, 7.0, 2.5, 24), submerged_half_circle(0.5, 2.0, 12)]
+}
+
+#[test]
+fn mixed_section_conserves_energy_is_reciprocal_and_haskind_holds() {
+    // The strut meets its pod in re-entrant corners: the heave damping converges to its energy
+    // flux as O(1/N) there (4.6 %, 1.3 %, 0.5 % at 64, 128, 256 panels, 0.5 rad/s), so the check
+    // is that the mismatch shrinks with N and is within 1 % at 256 panels.
+    let mut prev = [f64::INFINITY; 4];
+    for n in [64, 128, 256] {
+        let s = SectionSolver::new(&swath_like(), fine(n)).unwrap();
+        assert_eq!(s.waterline_points().len(), 4, "only the strut pierces the surface (two points a side)");
+        for (iw, w) in [0.5, 1.6].into_iter().enumerate() {
+            let r = s.solve(w, &[], RHO, G).unwrap().radiation;
+            for j in 0..2 {
+                let (b, flux) = (r.damping[j + 1][j + 1], r.energy_flux[j + 1]);
+                let e = (b / flux - 1.0).abs();
+                // heave converges visibly; roll is within 2e-3 from 64 panels on
+                let shrinks = if j == 0 { e < prev[2 * iw + j] } else { e < 2e-3 };
+                assert!(shrinks, "w={w} dof {}: energy mismatch {e} at {n} panels ({} before)", j + 1, prev[2 * iw + j]);
+                prev[2 * iw + j] = e;
+            }
+        }
+    }
+    assert!(prev.iter().all(|&e| e < 0.01), "energy mismatch at 256 panels {prev:?}");
+    // Up to nu B / 2 of about 4.5 (1.6 rad/s); at 2.4 rad/s (radiated wave 10.7 m on a 15 m wide
+    // section) b24 and b42 still differ by 20 %, 2.3 % and 0.5 % at 128, 256 and 512 panels.
+    let s = SectionSolver::new(&swath_like(), fine(256)).unwrap();
+    for w in [0.5, 1.0, 1.6] {
+        let waves = [Wave { k: w * w / G, heading: FRAC_PI_2 }, Wave { k: 0.7 * w * w / G, heading: 2.5 }];
+        let r = s.solve(w, &waves, RHO, G).unwrap();
+        let (a, b) = (&r.radiation.added_mass, &r.radiation.damping);
+        assert!((r.radiation.energy_flux[0] / b[0][0] - 1.0).abs() < 0.01, "w={w}: sway damping {} vs flux {}", b[0][0], r.radiation.energy_flux[0]);
+        assert!((a[0][2] - a[2][0]).abs() < 0.02 * a[0][2].abs(), "w={w}: a24 {} vs a42 {}", a[0][2], a[2][0]);
+        assert!((b[0][2] - b[2][0]).abs() < 0.02 * b[0][2].abs(), "w={w}: b24 {} vs b42 {}", b[0][2], b[2][0]);
+        for d in &r.diffraction {
+            let scale: f64 = d.direct.iter().chain(d.froude_krylov.iter()).map(|v| v.norm()).fold(0.0, f64::max);
+            for j in 0..3 {
+                assert!((d.direct[j] - d.haskind[j]).norm() < 5e-3 * scale, "w={w} dof {j}: direct {} vs Haskind {}", d.direct[j], d.haskind[j]);
+            }
+        }
+        // beam seas: the scattered energy closes, |R|^2 + |T|^2 = 1
+        let d = &r.diffraction[0];
+        let e = d.far_field[1].norm_sqr() + (C64::new(1.0, 0.0) + d.far_field[0]).norm_sqr();
+        assert!((e - 1.0).abs() < 0.01, "w={w}: |R|^2 + |T|^2 = {e}");
+    }
+}
+
+#[test]
+fn twin_demihulls_far_apart_are_two_independent_hulls() {
+    // At infinite frequency (phi = 0 on the surface) the interaction of two boxes decays with
+    // their separation d; the pair tends to twice one box on the centreline (same panel density:
+    // the demihull's full contour gets twice the centre hull's half-contour panels).
+    let single = SectionSolver::new(&[box_half(1.0, 1.0)], fine(128)).unwrap().infinite_frequency(RHO).unwrap();
+    let mut prev = [f64::INFINITY; 2];
+    for d in [4.0, 16.0, 64.0] {
+        let demi = vec![[d / 2.0 - 0.5, 0.0], [d / 2.0 - 0.5, -1.0], [d / 2.0 + 0.5, -1.0], [d / 2.0 + 0.5, 0.0]];
+        let twin = SectionSolver::new(&[demi], fine(256)).unwrap().infinite_frequency(RHO).unwrap();
+        for j in 0..2 {
+            let e = (twin.added_mass[j][j] / (2.0 * single.added_mass[j][j]) - 1.0).abs();
+            assert!(e < prev[j], "dof {j}: the interaction must shrink with d: {e} at d = {d}, {} before", prev[j]);
+            prev[j] = e;
+        }
+    }
+    assert!(prev[0] < 2e-3 && prev[1] < 2e-3, "d = 64: twin / (2 single) - 1 = {prev:?}");
+}
+
+#[test]
+fn submerged_contours_are_validated_with_messages() {
+    let msg = |c: Vec<Vec<[f64; 2]>>| match SectionSolver::new(&c, PanelOptions::default()) {
+        Err(e) => e.to_string(),
+        Ok(_) => panic!("accepted {c:?}"),
+    };
+    // a loop touching the waterline
+    let m = msg(vec![vec![[1.0, -1.0], [2.0, 0.0], [3.0, -1.0], [2.0, -2.0]]]);
+    assert!(m.contains("point 1") && m.contains("waterline"), "{m}");
+    // a loop reaching the centreline
+    let m = msg(vec![vec![[0.5, -1.0], [1.0, -2.0], [0.0, -1.5]]]);
+    assert!(m.contains("centreline") || m.contains("y = 0"), "{m}");
+    // an only-submerged section solves (no waterline points) without NaN
+    let s = SectionSolver::new(&[circle_loop(1.0, 3.0, 3.0, 16)], PanelOptions::default()).unwrap();
+    assert!(s.waterline_points().is_empty());
+    let r = s.solve(1.0, &[], RHO, G).unwrap().radiation;
+    assert!(r.added_mass.iter().flatten().all(|v| v.is_finite()) && r.damping[1][1] > 0.0);
+}
+
+#[test]
+fn gap_resonance_between_twin_boxes_is_answered_and_conserves_energy() {
+    // Twin boxes 1 m wide, 1 m deep, 2 m apart: the water between them has a sloshing resonance
+    // (antisymmetric, sway) near 3.95 rad/s, whose frequency moves with the panel count (its
+    // piston mode shows in heave near 2.1 rad/s). It is physics, not an irregular frequency:
+    // every frequency across it must be answered, with damping balancing its waves.
+    let demi = vec![[1.0, 0.0], [1.0, -1.0], [2.0, -1.0], [2.0, 0.0]];
+    let s = SectionSolver::new(&[demi], PanelOptions::default()).unwrap();
+    let (mut worst, mut a_min, mut a_max, mut off) = (0.0f64, f64::INFINITY, f64::NEG_INFINITY, Vec::new());
+    for i in 0..120 {
+        let w = 3.4 + 1.2 * i as f64 / 119.0;
+        let r = s.solve(w, &[], RHO, G).unwrap_or_else(|e| panic!("w={w}: refused: {e}")).radiation;
+        for j in 0..2 {
+            let (b, flux) = (r.damping[j][j], r.energy_flux[j]);
+            assert!(b >= 0.0, "w={w} dof {j}: damping {b}");
+            let e = (b - flux).abs() / flux.max(1e-4 * w * r.added_mass[j][j].abs());
+            worst = worst.max(e);
+            if e > 0.02 {
+                off.push((w, j, e));
+            }
+        }
+        a_min = a_min.min(r.added_mass[0][0]);
+        a_max = a_max.max(r.added_mass[0][0]);
+    }
+    // within the solver's own acceptance (ENERGY_RELATIVE_TOLERANCE) everywhere; within 2 % at
+    // all but the few frequencies closest to the resonance
+    assert!(worst < ENERGY_RELATIVE_TOLERANCE, "worst damping vs energy flux {worst}");
+    assert!(off.len() <= 4, "frequencies beyond 2 % energy mismatch: {off:?}");
+    assert!(a_min < -5000.0 && a_max > 5000.0, "the resonance swings the sway added mass through zero: {a_min} .. {a_max}");
+}
