@@ -41,7 +41,6 @@ has rotations in rad/m.
 
 from __future__ import annotations
 
-import sys
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
@@ -49,6 +48,7 @@ import numpy as np
 import xarray as xr
 
 from striptheory.hydro import strip
+from striptheory.progress import staged
 from striptheory.errors import InputError, NumericalError
 
 DOFS = strip.DOFS
@@ -69,6 +69,10 @@ CONVENTIONS = {
     "matrix_index": "added_mass[radiating_dof, influenced_dof] = force in influenced_dof per acceleration in radiating_dof",
     "negative_omega_e": "for omega_e < 0 coefficients are those at |omega_e| (even) and rao satisfies Re{rao exp(i omega_e t)}",
 }
+
+
+#: The frame of ``point_position`` (the motion frame; the hull-frame x and z go in point_x_hull, point_z_hull).
+POINT_FRAME = "motion frame: origin on the calm waterplane above G; x forward, y port, z up"
 
 
 def encounter_frequency(omega, wave_number, speed, heading_rad):
@@ -97,12 +101,7 @@ def _progress_printer(progress):
     if progress is None or progress is False:
         return lambda fraction, message: None
     if progress is True:
-        def show(fraction, message):
-            sys.stderr.write(f"\r[striptheory] {100 * fraction:5.1f} % {message:<48}")
-            if fraction >= 1.0:
-                sys.stderr.write("\n")
-            sys.stderr.flush()
-        return show
+        return staged("motions")   # tqdm on stderr, with the time left
     return progress
 
 
@@ -297,12 +296,21 @@ def solve_motions(
         w_e (4-point Lagrange) instead of computed at every unique w_e; faster when speeds x
         directions give many distinct encounter frequencies. Must cover the floored |w_e| range; space
         it geometrically (np.geomspace): the coefficients vary fastest at low w_e (following seas).
+    weights : integration weights along x (default: trapezoid over x).
+    omega_e_floor : lowest |omega_e| solved (rad/s; default 0.05 sqrt(g/L)); nearer zero uses it.
+    transom : the STF transom terms of a dry-stern end (default True).
     points : optional {name: (x, y, z)} in the motion frame (m) for point motions.
-    progress : None, True (stderr line) or callable(fraction, message).
+    progress : None, True (a tqdm bar with the time left) or callable(fraction, message).
 
     Steps: encounter conditions; sectional hydrodynamics; strip integration (with the conjugate
     representation of following seas); the callers' extra terms; the equations of motion with
     equivalent-linear roll damping; the dataset in the signed-omega_e representation.
+
+    Returns
+    -------
+    xarray.Dataset (``motions_dataset``): rao, rao_per_amplitude and the forces over (speed,
+    wave_direction, omega, dof); added_mass, radiation_damping, viscous_damping over (speed,
+    wave_direction, omega, radiating_dof, influenced_dof); natural_period; conventions in attrs.
     """
     report = _progress_printer(progress)
     x = np.asarray(x, dtype=float)
@@ -377,6 +385,8 @@ def motions_dataset(cond: Conditions, eta, parts: dict, M, C, *, rho: float, g: 
                      {"units": "rad/s", "long_name": "encounter frequency"}),
             wave_number=("omega", cond.wave_number, {"units": "rad/m"}),
             wavelength=("omega", 2 * np.pi / cond.wave_number, {"units": "m"}),
+            period=("omega", 2 * np.pi / np.asarray(cond.omega, dtype=float),
+                    {"units": "s", "long_name": "wave period 2 pi / omega"}),
             froude_number=("speed", cond.speed / np.sqrt(g * length)),
         )
     )
@@ -586,7 +596,9 @@ def _solve_with_roll_damping(Z, F, w_e, U, M, A, C, options, omega):
 def natural_periods(w_e, A, M, C, iterations=60):
     """Undamped natural periods (s) of each mode per speed: w_n^2 (M_jj + A_jj(w_n)) = C_jj.
 
-    w_e (speed, direction, omega), A (..., 6, 6). Per speed, f(w) = w^2 (M_jj + A_jj(w)) - C_jj is
+    w_e (speed, direction, omega) rad/s, A (..., 6, 6) added mass, M and C (6, 6) mass and
+    restoring matrices, ``iterations`` of the fixed-point fallback. Returns (speed, 6) periods in s.
+    Per speed, f(w) = w^2 (M_jj + A_jj(w)) - C_jj is
     tabulated over the computed encounter frequencies (all directions) and its first sign change
     from below brackets the natural frequency (bisection with A_jj linear in between): the
     lowest root is the physical one, later ones can only come from coefficient spikes. If f does
@@ -625,7 +637,9 @@ def natural_periods(w_e, A, M, C, iterations=60):
 def point_motions(ds: xr.Dataset, points: dict) -> xr.Dataset:
     """Displacement, velocity and acceleration (complex, per unit wave amplitude) of named points.
 
-    points: {name: (x, y, z)} in the motion frame (m). delta = xi + theta x r:
+    ds: a solve_motions dataset (its rao_per_amplitude and omega_e); points: {name: (x, y, z)} in
+    the motion frame (m). Returns a Dataset of point_displacement, point_velocity,
+    point_acceleration (speed, wave_direction, omega, point, axis). delta = xi + theta x r:
     x: eta1 - y eta6 + z eta5; y: eta2 + x eta6 - z eta4; z: eta3 + y eta4 - x eta5.
     velocity = i w_e delta (m/s per m), acceleration = -w_e^2 delta (m/s^2 per m), with the
     signed w_e of the dataset's time factor.
@@ -637,7 +651,8 @@ def point_motions(ds: xr.Dataset, points: dict) -> xr.Dataset:
     disp = xi[..., None, :] + np.cross(th[..., None, :], r)
     we = ds["omega_e"].values[..., None, None]
     dims = ("speed", "wave_direction", "omega", "point", "axis")
-    coords = dict(point=names, axis=["x", "y", "z"], point_position=(("point", "axis"), r))
+    coords = dict(point=names, axis=["x", "y", "z"],
+                  point_position=(("point", "axis"), r, {"units": "m", "frame": POINT_FRAME}))
     return xr.Dataset(
         {
             "point_displacement": (dims, disp, {"units": "m/m"}),

@@ -27,7 +27,8 @@ wave amplitude, not per slope); phase as a LAG in degrees, in (-180, 180]: the m
 x(t) = A |RAO| cos(omega_e t - lag) for a wave crest at the RAO origin at t = 0 (the dataset's
 lead with its sign changed); wave direction as in the dataset (the direction the waves travel,
 measured anticlockwise from the vessel's +x seen from above: 180 head seas, 90 waves travelling to
-port). The convention lines are written as a '#' header.
+port). The convention lines, the speeds and the RAO origin's hull-frame coordinates are written
+as a '#' header; ``per_speed=True`` writes one table per speed.
 
 ``write_variable_csv`` writes any variable of the dataset as a long CSV table: one column per
 dimension coordinate, then the value, or for complex values re, im, abs and phase_deg (lead).
@@ -87,7 +88,9 @@ def zero_speed(ds: xr.Dataset) -> xr.Dataset:
 
 
 def _fmt(value: float) -> str:
-    return f" {value:13.6E}"
+    text = f"{value:13.6E}"
+    # a value that rounds to zero is written +0 (not "-0.000000E+00", which readers misparse or flag)
+    return f" {0.0:13.6E}" if float(text) == 0.0 else f" {text}"
 
 
 def write_wamit(ds: xr.Dataset, stem: str | Path, *, ulen: float = 1.0) -> list[Path]:
@@ -108,6 +111,13 @@ def write_wamit(ds: xr.Dataset, stem: str | Path, *, ulen: float = 1.0) -> list[
     A, B = (z[name].isel(wave_direction=0).transpose("omega", "influenced_dof", "radiating_dof").values
             for name in ("added_mass", "radiation_damping"))
     lines = []
+    # WAMIT's limiting rows first: PER = -1 the zero frequency, PER = 0 the infinite frequency,
+    # added mass only (strip theory's zero-frequency heave and pitch diverge: no row for those)
+    for per, name in ((-1.0, "added_mass_zero_frequency"), (0.0, "added_mass_infinite_frequency")):
+        if name in ds:
+            limit = ds[name].transpose("influenced_dof", "radiating_dof").values
+            lines += [f"{_fmt(per)}{i + 1:6d}{j + 1:6d}{_fmt(limit[i, j] / (rho * L ** exps['radiation'][i, j]))}"
+                      for i in range(6) for j in range(6) if np.isfinite(limit[i, j])]
     for w in order:
         for i in range(6):
             for j in range(6):
@@ -138,6 +148,12 @@ def write_wamit(ds: xr.Dataset, stem: str | Path, *, ulen: float = 1.0) -> list[
            for i in range(6) for j in range(6)]
     paths.append(stem.with_suffix(".hst"))
     paths[-1].write_text("\n".join(hst) + "\n")
+    if "viscous_damping" in z:
+        visc = z["viscous_damping"].isel(wave_direction=0).transpose("omega", "influenced_dof", "radiating_dof").values
+        rows = ["period_s,i,j,viscous_damping"] + [f"{float(period[w])!r},{i + 1},{j + 1},{float(visc[w, i, j])!r}"
+                                                   for w in order for i in range(6) for j in range(6) if visc[w, i, j]]
+        paths.append(stem.parent / f"{stem.name}.viscous.csv")
+        paths[-1].write_text("\n".join(rows) + "\n")
     notes = stem.parent / f"{stem.name}.conventions.txt"
     notes.write_text("\n".join([
         f"WAMIT-format files {stem.name}.1/.3/.4/.hst written by striptheory.workflow.export (strip theory, zero speed).",
@@ -150,18 +166,27 @@ def write_wamit(ds: xr.Dataset, stem: str | Path, *, ulen: float = 1.0) -> list[
         f"{np.asarray(ds.attrs.get('reference_point_hull_frame', [np.nan] * 3)).tolist()} m.",
         f"Modes: {ds.attrs.get('dofs', '')}. A_ij = force in i due to motion in j.",
         "hst: the restoring of the results (hydrostatic and gravity about the origin).",
+        ".1: B is the potential-flow radiation damping only. The viscous (equivalent linear) roll damping of the",
+        f"solve is in {stem.name}.viscous.csv (dimensional: N m s/rad, per period): add it once, e.g. in a",
+        "time-domain tool, and not again. PER = 0 rows: added mass at infinite frequency; PER = -1 rows: the",
+        "zero-frequency limit, given for sway, roll and yaw only (strip theory's 2-D heave added mass grows like",
+        "ln(1/omega), so the heave, pitch and surge couplings have no finite limit).",
         "",
     ]))
     paths.append(notes)
     return paths
 
 
-def _numbers(path: Path, columns: int) -> np.ndarray:
+def _numbers(path: Path, columns: int, limiting: int | None = None) -> np.ndarray:
+    """The numeric rows of a WAMIT file, ``columns`` fields each; rows of ``limiting`` fields (the
+    .1 file's PER = 0 and -1 rows, added mass only) are padded with NaN."""
     rows = []
     for number, line in enumerate(read_text(path, "WAMIT file").splitlines(), start=1):
         if not line.strip():
             continue
         fields = line.split()
+        if limiting is not None and len(fields) == limiting:
+            fields = fields + ["nan"] * (columns - limiting)
         if len(fields) != columns:
             raise InputError(f"{path}:{number}: {len(fields)} fields; expected {columns} in a WAMIT file")
         try:
@@ -175,8 +200,18 @@ def _numbers(path: Path, columns: int) -> np.ndarray:
 
 def read_wamit_1(path) -> dict:
     """Read a WAMIT .1 file: {"period": (n,), "added_mass": (n, 6, 6), "damping": (n, 6, 6)},
-    normalised as in the file, [i, j] = force in i due to motion j, periods as listed."""
-    data = _numbers(path, 5)
+    normalised as in the file, [i, j] = force in i due to motion j, periods as listed, and the
+    limiting rows: "added_mass_infinite_frequency" (PER = 0) and "added_mass_zero_frequency"
+    (PER = -1; NaN where the file has no entry) when present."""
+    data = _numbers(path, 5, limiting=4)
+    limits = {}
+    for per, name in ((0.0, "added_mass_infinite_frequency"), (-1.0, "added_mass_zero_frequency")):
+        rows = data[data[:, 0] == per]
+        if rows.size:
+            A = np.full((6, 6), np.nan)
+            A[rows[:, 1].astype(int) - 1, rows[:, 2].astype(int) - 1] = rows[:, 3]
+            limits[name] = A
+    data = data[data[:, 0] > 0]
     periods = list(dict.fromkeys(data[:, 0].tolist()))
     A = np.zeros((len(periods), 6, 6))
     B = np.zeros_like(A)
@@ -184,7 +219,7 @@ def read_wamit_1(path) -> dict:
     for per, i, j, a, b in data:
         A[index[per], int(i) - 1, int(j) - 1] = a
         B[index[per], int(i) - 1, int(j) - 1] = b
-    return {"period": np.array(periods), "added_mass": A, "damping": B}
+    return {"period": np.array(periods), "added_mass": A, "damping": B, **limits}
 
 
 def read_wamit_3(path) -> dict:
@@ -248,13 +283,29 @@ def rao_table(ds: xr.Dataset) -> tuple[list[str], list[list[float]]]:
     return header, rows
 
 
-def write_rao_table(ds: xr.Dataset, path: str | Path) -> Path:
-    """Write the RAO table as CSV with the convention as '#' lines first."""
-    header, rows = rao_table(ds)
+def rao_origin_lines(ds: xr.Dataset) -> list[str]:
+    """The RAO origin stated for the table's header: the motion-frame origin's hull-frame
+    coordinates (x from the AP, y to port, z above the base, m) and its definition."""
+    origin = np.asarray(ds.attrs.get("reference_point_hull_frame", [np.nan] * 3), dtype=float).reshape(-1)
+    x, y, z = (float(v) for v in (list(origin) + [np.nan] * 3)[:3])
+    return [f"RAO origin (hull frame: x from AP forward, y to port, z above base): x = {x:.4f} m, y = {y:.4f} m, "
+            f"z = {z:.4f} m",
+            f"RAO origin definition: {ds.attrs.get('reference_point', '')}"]
+
+
+def write_rao_table(ds: xr.Dataset, path: str | Path, *, per_speed: bool = False) -> Path | list[Path]:
+    """Write the RAO table as CSV with the convention and the RAO origin's coordinates as '#'
+    lines first; one table with a speed column, or with ``per_speed`` one file per speed
+    (``<stem>_speed<i>.csv``, its speed in the header too). Returns the path (or the paths)."""
     path = Path(path)
+    if per_speed:
+        return [write_rao_table(ds.isel(speed=[s]), path.with_name(f"{path.stem}_speed{s}{path.suffix or '.csv'}"))
+                for s in range(ds.sizes["speed"])]
+    header, rows = rao_table(ds)
+    speeds = ", ".join(f"{float(u):.6g}" for u in ds["speed"].values)
     with open(path, "w", newline="") as handle:
-        for line in RAO_TABLE_CONVENTION + [f"hull: {ds.attrs.get('hull', '')}; reference point: "
-                                            f"{ds.attrs.get('reference_point', '')}"]:
+        for line in RAO_TABLE_CONVENTION + [f"hull: {ds.attrs.get('hull', '')}; speeds (m/s): {speeds}"] + \
+                rao_origin_lines(ds):
             handle.write(f"# {line}\n")
         writer = csv.writer(handle)
         writer.writerow(header)

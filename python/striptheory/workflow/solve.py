@@ -20,10 +20,10 @@ from striptheory.errors import InputError, StripTheoryError
 from striptheory.geometry.hydrostatics import integration_weights
 from striptheory.geometry.limits import check_panels
 from striptheory.geometry.section import Section
-from striptheory.hydro.frequency_grid import DEFAULT_TOLERANCE, INITIAL_SPACING, FrequencyGrids
+from striptheory.hydro.frequency_grid import DEFAULT_TOLERANCE, FrequencyGrids
 from striptheory.hydro.motions import encounter_conditions, solve_motions
 from striptheory.hydro.roll_damping import ikeda_damping_function
-from striptheory.hydro.stations import section_solver_from_core
+from striptheory.hydro.stations import limiting_added_mass, section_solver_from_core
 from striptheory.seakeeping.relative_motion import (
     points_array,
     relative_motion,
@@ -95,13 +95,18 @@ def _warn_if_roll_undamped(case, options: dict) -> None:
 METHODS = ("auto", "grid", "exact")
 
 
+#: Refined grid nodes per unit of ln(omega_e^2), measured on the standard cases (station means:
+#: Wigley I 3.5, S-175 3.2): choose_method's estimate of a grid's cost in solves.
+GRID_NODES_PER_UNIT_X = 3.5
+
+
 def choose_method(case) -> str:
     """"grid" when the case's distinct evaluated encounter frequencies outnumber the nodes a
-    station's grid would need (about 1.5 per INITIAL_SPACING of ln(omega_e^2) over the case's
-    range, at least 16), else "exact": a few speeds and headings cost less solved exactly."""
+    station's grid would need (about GRID_NODES_PER_UNIT_X per unit of ln(omega_e^2) over the
+    case's range, at least 16), else "exact": a few speeds and headings cost less solved exactly."""
     cond = encounter_conditions(case.speeds, case.wave_directions, case.omega, g=case.g, length=case.hull.length)
     w = np.unique(cond.omega_eval)
-    nodes = max(16.0, 1.5 * np.log((w[-1] / w[0]) ** 2) / INITIAL_SPACING)
+    nodes = max(16.0, GRID_NODES_PER_UNIT_X * np.log((w[-1] / w[0]) ** 2))
     return "grid" if w.size > nodes else "exact"
 
 
@@ -132,7 +137,11 @@ def solve(case, *, method: str = "auto", diffraction: str | None = None, panels=
     with the exciting forces by the Haskind relation (striptheory.hydro.frequency_grid;
     ``grid_tolerance`` the interpolation error, a fraction of each coefficient's peak); "exact"
     solves every exact encounter frequency, with diffraction "direct" (default there: the core's
-    2-D diffraction solution) or "haskind". ``section_solver`` overrides the core (tests).
+    2-D diffraction solution) or "haskind". ``section_solver`` overrides the core (tests);
+    ``panels`` fixes the body panels per section (default: chosen per frequency); ``progress``
+    None, True (a progress bar with the time left) or callable(fraction, message);
+    ``omega_e_grid`` the exact path's interpolation grid; ``impedance_terms`` and
+    ``excitation_terms`` extra terms added to the equations (see solve_motions).
 
     Returns the striptheory.hydro.motions.solve_motions dataset (see there), with point motions for
     the case's points (hull frame converted to the motion frame) and the case's fins added as
@@ -183,11 +192,14 @@ def solve(case, *, method: str = "auto", diffraction: str | None = None, panels=
         case=str(case.path) if case.path else "",
         hull=getattr(case.hull, "name", "hull"),
         draught=float(case.draught), trim=float(case.trim),
+        # the loading the summary prints: the ship's mass (kg) and the metacentric heights (m)
+        displacement=float(case.mass.mass), gm_t=float(hydro.gm_t), gm_l=float(hydro.gm_l),
         reference_point_hull_frame=np.asarray(origin, dtype=float),
         roll_damping=roll_model,
         fins=len(case.fins),
         method=("grid" if grid else "exact") if section_solver is None else "given section solver",
     )
+    _add_limiting_added_mass(ds, stations, x, case, panels)
     if isinstance(solver, FrequencyGrids):
         grid = solver.summary()
         ds.attrs.update(grid_tolerance=float(grid_tolerance),
@@ -205,12 +217,29 @@ def case_points_motion_frame(case, points=None) -> dict:
     return {n: tuple(p - origin) for n, p in zip(names, xyz)}
 
 
+def _add_limiting_added_mass(ds, stations, x, case, panels) -> None:
+    """Zero-speed added mass at infinite frequency and in the low-frequency limit (for exports
+    such as WAMIT's PER = 0 and -1 rows, and the time domain's A_inf), dataset index order."""
+    low = 1e-3 * float(ds.attrs["omega_e_floor"])
+    A_inf, A_low = limiting_added_mass(stations, x, integration_weights(x), rho=case.rho, g=case.g, omega_low=low,
+                                       panels=panels)
+    dims = ("radiating_dof", "influenced_dof")
+    ds["added_mass_infinite_frequency"] = (dims, A_inf.T, {
+        "units": "kg, kg m, kg m^2", "long_name": "zero-speed added mass at infinite frequency (phi = 0 on the free surface)"})
+    ds["added_mass_zero_frequency"] = (dims, A_low.T, {
+        "units": "kg, kg m, kg m^2", "omega": low,
+        "long_name": "zero-speed added mass in the low-frequency limit; NaN where strip theory's 2-D heave added "
+                     "mass diverges (surge, heave, pitch couplings)"})
+
+
 def solve_relative(case, motions: xr.Dataset | None = None, points=None, *, waterline_solver=None, panels=None,
                    **options) -> xr.Dataset:
     """Relative motion at the case's points (or ``points``, hull frame) for all its conditions.
 
     motions: a :func:`solve` result (solved here when None). waterline_solver overrides
-    the core (tests). options go to `relative_motion` (diffraction, radiation, u_dphi_dx).
+    the core (tests); ``panels`` as in solve. options go to `relative_motion` (diffraction,
+    radiation, u_dphi_dx). Returns a Dataset over (speed, wave_direction, omega, point) of the
+    relative motion per unit wave amplitude (docs/relative-motion.md).
     """
     check_panels(panels)
     if motions is None:
