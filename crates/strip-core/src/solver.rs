@@ -1030,18 +1030,16 @@ impl SectionSolver {
         // extrapolated damping comes out slightly negative. Where no extrapolation passed, the
         // finest N-panel solution answers: only in the validated range, where the panels resolve
         // the radiated waves (beyond it the N-panel energy balance alone would not show an
-        // unresolved wave); only where the finest N and N/2 still disagree in an added mass, or
-        // the extrapolation failed on the sign of a damping that meets its flux (a slowly
-        // converging damping that misses its flux is no resonance: its extrapolation is right to
-        // refuse); and where the N-panel damping balances its energy flux without the floor's
+        // unresolved wave); only where the finest N and N/2 still disagree in an added mass (a
+        // slowly converging damping whose added masses have converged is no resonance: its
+        // extrapolation is right to refuse, as on the small-waterplane five-point section of the
+        // tests); and where the N-panel damping balances its energy flux without the floor's
         // allowance, and is not negative.
         let stands_in = |f: &FrequencyResult| {
             energy_mismatch(&f.radiation, omega, self.geom.scale, strict).is_none() && balances_its_energy(&f.radiation, omega, self.geom.scale)
         };
-        let m = tried[tried.len() - 1].1;
-        let sign_only = (m.damping - m.flux).abs() <= m.tolerance;
         if let Some((p, Some((f, disagree)))) = last {
-            if (disagree || sign_only) && stands_in(&f) {
+            if disagree && stands_in(&f) {
                 if let Some(f) = p.fine_on_quadrature(f) {
                     return Ok(clamp_negative_damping(f));
                 }

@@ -187,31 +187,32 @@ fn submerged_contours_are_validated_with_messages() {
 
 #[test]
 fn gap_resonance_between_twin_boxes_is_answered_and_conserves_energy() {
-    // Twin boxes 1 m wide, 1 m deep, 2 m apart: the water between them has a sloshing resonance
-    // (antisymmetric, sway) near 3.95 rad/s, whose frequency moves with the panel count (its
-    // piston mode shows in heave near 2.1 rad/s). It is physics, not an irregular frequency:
-    // every frequency across it must be answered, with damping balancing its waves.
+    // Twin boxes 1 m wide, 1 m deep, 2 m apart: the water between them has a piston resonance
+    // (symmetric, heave) near 2.1 rad/s and a sloshing one (antisymmetric, sway) near 3.95 rad/s,
+    // whose frequency moves with the panel count. It is physics, not an irregular frequency: every
+    // frequency across them must be answered, with damping balancing its waves (measured against
+    // the peak damping of the scan: beside the piston mode the heave damping passes near zero).
     let demi = vec![[1.0, 0.0], [1.0, -1.0], [2.0, -1.0], [2.0, 0.0]];
     let s = SectionSolver::new(&[demi], PanelOptions::default()).unwrap();
-    let (mut worst, mut a_min, mut a_max, mut off) = (0.0f64, f64::INFINITY, f64::NEG_INFINITY, Vec::new());
-    for i in 0..120 {
-        let w = 3.4 + 1.2 * i as f64 / 119.0;
-        let r = s.solve(w, &[], RHO, G).unwrap_or_else(|e| panic!("w={w}: refused: {e}")).radiation;
-        for j in 0..2 {
+    let piston = (0..60).map(|i| 1.8 + 0.6 * i as f64 / 59.0);
+    let rows: Vec<(f64, RadiationResult)> = piston
+        .chain((0..120).map(|i| 3.4 + 1.2 * i as f64 / 119.0))
+        .map(|w| (w, s.solve(w, &[], RHO, G).unwrap_or_else(|e| panic!("w={w}: refused: {e}")).radiation))
+        .collect();
+    for j in 0..2 {
+        let peak = rows.iter().map(|(_, r)| r.damping[j][j]).fold(0.0, f64::max);
+        let mut off = Vec::new();
+        for (w, r) in &rows {
             let (b, flux) = (r.damping[j][j], r.energy_flux[j]);
             assert!(b >= 0.0, "w={w} dof {j}: damping {b}");
-            let e = (b - flux).abs() / flux.max(1e-4 * w * r.added_mass[j][j].abs());
-            worst = worst.max(e);
-            if e > 0.02 {
-                off.push((w, j, e));
+            let e = (b - flux).abs() / peak;
+            assert!(e < 0.05, "w={w} dof {j}: damping {b} vs energy flux {flux} ({e} of the peak {peak})");
+            if e > 0.01 {
+                off.push((w, e));
             }
         }
-        a_min = a_min.min(r.added_mass[0][0]);
-        a_max = a_max.max(r.added_mass[0][0]);
+        assert!(off.len() <= 3, "dof {j}: frequencies beyond 1 % of the peak damping: {off:?}");
     }
-    // within the solver's own acceptance (ENERGY_RELATIVE_TOLERANCE) everywhere; within 2 % at
-    // all but the few frequencies closest to the resonance
-    assert!(worst < ENERGY_RELATIVE_TOLERANCE, "worst damping vs energy flux {worst}");
-    assert!(off.len() <= 4, "frequencies beyond 2 % energy mismatch: {off:?}");
-    assert!(a_min < -5000.0 && a_max > 5000.0, "the resonance swings the sway added mass through zero: {a_min} .. {a_max}");
+    let (a_min, a_max) = rows.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, r)| (lo.min(r.added_mass[0][0]), hi.max(r.added_mass[0][0])));
+    assert!(a_min < -5000.0 && a_max > 5000.0, "the sloshing resonance swings the sway added mass through zero: {a_min} .. {a_max}");
 }
