@@ -24,7 +24,7 @@
 //! `ENERGY_RELATIVE_TOLERANCE`).
 
 use crate::error::CoreError;
-use crate::geometry::{PanelOptions, Panels, SectionGeometry, DEFAULT_BODY_PANELS};
+use crate::geometry::{ContourKind, PanelOptions, Panels, SectionGeometry, DEFAULT_BODY_PANELS};
 use crate::green::{rankine_gradient, rankine_potential, NodeValues};
 use crate::special::{kernel_table, wave_kernel_impl, wave_kernel_pair_impl};
 use faer::linalg::solvers::Solve;
@@ -1030,16 +1030,18 @@ impl SectionSolver {
         // extrapolated damping comes out slightly negative. Where no extrapolation passed, the
         // finest N-panel solution answers: only in the validated range, where the panels resolve
         // the radiated waves (beyond it the N-panel energy balance alone would not show an
-        // unresolved wave); only where the finest N and N/2 still disagree in an added mass (a
-        // slowly converging damping whose added masses have converged is no resonance: its
-        // extrapolation is right to refuse, as on the small-waterplane five-point section of the
-        // tests); and where the N-panel damping balances its energy flux without the floor's
+        // unresolved wave); only on sections with a gap between surface-piercing hulls (a slowly
+        // converging single hull has no resonance: its extrapolation is right to refuse, as on the
+        // small-waterplane five-point section of the tests); only where the finest N and N/2 still
+        // disagree in an added mass; and where the N-panel damping balances its energy flux without the floor's
         // allowance, and is not negative.
         let stands_in = |f: &FrequencyResult| {
             energy_mismatch(&f.radiation, omega, self.geom.scale, strict).is_none() && balances_its_energy(&f.radiation, omega, self.geom.scale)
         };
+        // Gap resonances need open water between surface-piercing hulls: a demihull and its mirror.
+        let has_gap = self.geom.contours.iter().any(|c| c.kind == ContourKind::Demihull);
         if let Some((p, Some((f, disagree)))) = last {
-            if disagree && stands_in(&f) {
+            if has_gap && disagree && stands_in(&f) {
                 if let Some(f) = p.fine_on_quadrature(f) {
                     return Ok(clamp_negative_damping(f));
                 }
