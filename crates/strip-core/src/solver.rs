@@ -1011,6 +1011,7 @@ impl SectionSolver {
         let levels = if strict || self.opts.refine_short_waves { self.levels.len() } else { 1 };
         let mut tried = Vec::new();
         let mut last = None;
+        let mut finest = None;
         for level in 0..levels {
             let p = self.panelling(level)?;
             let (r, fine) = p.solve_with_fine(omega, waves, rho, g, strict)?;
@@ -1022,6 +1023,7 @@ impl SectionSolver {
                 Some(m) => tried.push((p.n_body(), m)),
             }
             last = Some((p, fine));
+            finest = Some(r);
         }
         // Richardson extrapolation assumes the asymptotic O(1/N) regime. A sharp resonance (the
         // gap between twin hulls) leaves it: its frequency moves with N, so 2 X(N) - X(N/2) is no
@@ -1033,8 +1035,8 @@ impl SectionSolver {
         // unresolved wave); only on sections with a gap between surface-piercing hulls (a slowly
         // converging single hull has no resonance: its extrapolation is right to refuse, as on the
         // small-waterplane five-point section of the tests); only where the finest N and N/2 still
-        // disagree in an added mass; and where the N-panel damping balances its energy flux without the floor's
-        // allowance, and is not negative.
+        // disagree in an added mass; and where the N-panel damping balances its energy flux
+        // without the floor's allowance, and is not negative.
         let stands_in = |f: &FrequencyResult| {
             energy_mismatch(&f.radiation, omega, self.geom.scale, strict).is_none() && balances_its_energy(&f.radiation, omega, self.geom.scale)
         };
@@ -1045,6 +1047,16 @@ impl SectionSolver {
                 if let Some(f) = p.fine_on_quadrature(f) {
                     return Ok(clamp_negative_damping(f));
                 }
+            }
+        }
+        // Beside a gap resonance a twin hull's sway (or heave) radiation passes through a zero
+        // (the waves of the two demihulls cancel); there the finest extrapolated damping may stay
+        // negative by less than the energy floor at every panelling while meeting its flux. It is
+        // zero to the method's resolution, as beyond the validated range: answered as 0. A single
+        // hull keeps the strict sign rule (its tiny damping is an unresolved one).
+        if let Some(r) = finest {
+            if has_gap && energy_mismatch(&r.radiation, omega, self.geom.scale, false).is_none() {
+                return Ok(clamp_negative_damping(r));
             }
         }
         let (n_last, m) = tried[tried.len() - 1];
