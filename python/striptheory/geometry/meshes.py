@@ -248,3 +248,80 @@ def _port_contour(line, tol, label, x):
         k_edge = int(np.flatnonzero(run[:, 1] >= top - 1e-3 * tol)[0])
         run = run[:k_edge + 1]
     return run
+
+
+# --------------------------------------------------------------------------------------------
+# Writing a hull as a closed triangulated surface
+# --------------------------------------------------------------------------------------------
+
+
+def _full_loop(contour, n_points):
+    """A station contour as a closed loop of both its sides where it is a half contour (starboard
+    side, keel, port side, deck line), or the demihull loop itself; resampled to ``n_points`` by
+    girth from its lowest (then innermost) point, counter-clockwise seen from ahead."""
+    c = np.asarray(contour, dtype=float)
+    if c[0, 0] == 0.0:
+        loop = np.vstack([c[::-1] * [-1.0, 1.0], c[1:]])     # deck edge (stbd) -> keel -> deck edge (port)
+    else:
+        loop = c[:-1] if len(c) > 3 and np.allclose(c[0], c[-1]) else c
+    y, z = loop[:, 0], loop[:, 1]
+    if 0.5 * np.sum(y * np.roll(z, -1) - np.roll(y, -1) * z) < 0:
+        loop = loop[::-1]
+    k = int(np.lexsort((np.abs(loop[:, 0]), loop[:, 1]))[0])
+    loop = np.roll(loop, -k, axis=0)
+    closed = np.vstack([loop, loop[:1]])
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(closed, axis=0).T))])
+    if not s[-1] > 0:
+        return np.repeat(loop[:1], n_points, axis=0)
+    u = np.linspace(0.0, s[-1], n_points, endpoint=False)
+    return np.column_stack([np.interp(u, s, closed[:, 0]), np.interp(u, s, closed[:, 1])])
+
+
+def hull_triangles(hull, n_points: int = 96) -> np.ndarray:
+    """The hull's surface (both sides) as triangles (m, 3, 3), outward normals: the ruled surface
+    between neighbouring stations' contours (each resampled to ``n_points`` by girth), closed by
+    the deck lines in the stations and by flat caps at the end stations. Every station must have as
+    many contours as the next (GeometryError otherwise). The mirror of each demihull is written too."""
+    counts = [len(st) for st in hull.stations]
+    for i in range(1, len(counts)):
+        if counts[i] != counts[i - 1]:
+            raise GeometryError(f"{hull.name}: station {i} (x = {hull.x[i]:g} m) has {counts[i]} contours, "
+                                f"station {i - 1} {counts[i - 1]}; a mesh is lofted between stations "
+                                f"with the same number of contours")
+    tris = []
+    for j in range(counts[0]):
+        rings = np.array([_full_loop(st[j], n_points) for st in hull.stations])      # (ns, n, 2)
+        demihull = hull.stations[0][j][0, 0] != 0.0
+        for side in ([1.0, -1.0] if demihull else [1.0]):
+            pts = np.concatenate([np.broadcast_to(hull.x[:, None, None], rings.shape[:2] + (1,)),
+                                  rings[..., :1] * side, rings[..., 1:]], axis=-1)   # (ns, n, 3)
+            a, b = pts[:-1], pts[1:]
+            a1, b1 = np.roll(a, -1, axis=1), np.roll(b, -1, axis=1)
+            quads = [np.stack([a, a1, b1], axis=2), np.stack([a, b1, b], axis=2)]
+            band = np.concatenate([q.reshape(-1, 3, 3) for q in quads])
+            for end, sign in ((pts[0], -1.0), (pts[-1], 1.0)):
+                centre = np.broadcast_to(end.mean(axis=0), end.shape)
+                cap = np.stack([centre, end, np.roll(end, -1, axis=0)], axis=1)
+                band = np.concatenate([band, cap if sign > 0 else cap[:, ::-1]])
+            if side < 0:
+                band = band[:, ::-1]      # mirrored: keep the normals outward
+            tris.append(band)
+    out = np.concatenate(tris)
+    # degenerate triangles (at pointed ends, where a ring is one point) carry no surface
+    n = np.cross(out[:, 1] - out[:, 0], out[:, 2] - out[:, 0])
+    area = 0.5 * np.linalg.norm(n, axis=1)
+    return out[area > 1e-12 * hull.length**2]
+
+
+def write_stl(hull, path, n_points: int = 96) -> None:
+    """Write the hull (``hull_triangles``) as a binary STL in the hull frame (m)."""
+    tris = hull_triangles(hull, n_points).astype(np.float32)
+    normals = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
+    normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-30)
+    record = np.zeros(len(tris), dtype=[("n", "<f4", 3), ("v", "<f4", (3, 3)), ("attr", "<u2")])
+    record["n"], record["v"] = normals, tris
+    header = f"striptheory hull {hull.name}: hull frame x fwd from AP, y port, z up from base, m".encode()[:80]
+    with open(path, "wb") as handle:
+        handle.write(header.ljust(80, b" "))
+        handle.write(np.uint32(len(tris)).tobytes())
+        handle.write(record.tobytes())
