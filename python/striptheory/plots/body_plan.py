@@ -12,7 +12,8 @@ def body_plan(hull, ax=None, draught: float | None = None, trim: float = 0.0, *,
     horizontal line at the mean draught, and with ``trim`` the local waterline heights at the ends.
     Axes are y (m, port to the right for the fore body) and z (m above base), equal scale.
     With ``labels`` each station is labelled at its top by its number from the AP (0, 1, ...) and
-    its x (m from the AP). Returns the matplotlib Axes."""
+    its x (m from the AP). Demihull loops (catamaran hulls, SWATH struts and pods) are drawn closed.
+    Returns the matplotlib Axes."""
     if ax is None:
         import matplotlib.pyplot as plt
         _, ax = plt.subplots(figsize=(6, 4))
@@ -20,6 +21,8 @@ def body_plan(hull, ax=None, draught: float | None = None, trim: float = 0.0, *,
     for number, (x, contours) in enumerate(zip(hull.x, hull.stations)):
         side = 1.0 if x >= mid else -1.0
         for c in contours:
+            if c[0, 0] != 0.0 and not np.allclose(c[0], c[-1]):
+                c = np.vstack([c, c[:1]])      # a demihull or pod loop: drawn closed
             ax.plot(side * c[:, 0], c[:, 1], color=color, lw=linewidth)
         if labels and contours:
             top = max(contours, key=lambda c: float(c[:, 1].max()))
