@@ -122,13 +122,17 @@ def stability():
             print(f"  {u / 0.514444:4.1f} kn {label:13s}: K55 = C55 - U^2 A33^0 + fins = {k['K55'][i]:+.4g} N m "
                   f"(Munk {k['munk'][i]:+.4g}, fins {k['fins55'][i]:+.4g}); det K = {k['det'][i]:+.4g}: "
                   f"{'stable' if k['stable'][i] else 'UNSTABLE (static divergence)'}")
-    # responses at 12.5 kn, head seas, without and with the fins
-    naked = st.solve(dataclasses.replace(case, fins=[]))
-    for label, r in (("without fins", naked), ("with fins", res)):
+    # responses at 12.5 kn, head seas: without and with fins, without and with the cross-flow drag
+    u = case.speeds[:1]
+    for label, c in (("bare, no drag", dataclasses.replace(case, speeds=u, fins=[], crossflow_drag={})),
+                     ("bare, drag", dataclasses.replace(case, speeds=u, fins=[])),
+                     ("fins, no drag", dataclasses.replace(case, speeds=u, crossflow_drag={})),
+                     ("fins, drag", dataclasses.replace(case, speeds=u))):
+        r = st.solve(c)
         rao = np.abs(r.rao.isel(speed=0, wave_direction=0).values)
         w = r.omega.values
-        print(f"  12.5 kn head seas {label:13s}: heave RAO max {rao[:, H].max():.3f} m/m at omega {w[rao[:, H].argmax()]:.3f}, "
-              f"pitch RAO max {rao[:, P].max():.3f} (rad per wave slope) at omega {w[rao[:, P].argmax()]:.3f}")
+        print(f"  12.5 kn head seas {label:14s}: heave RAO max {rao[:, H].max():.3f} m/m at omega {w[rao[:, H].argmax()]:.3f} rad/s, "
+              f"pitch RAO max {rao[:, P].max():.3f} (per wave slope) at omega {w[rao[:, P].argmax()]:.3f} rad/s")
 
 
 if __name__ == "__main__":

@@ -123,15 +123,19 @@ def test_shipped_swath_meets_table1_and_the_generator_reproduces_it():
         assert np.allclose(np.vstack(a), np.vstack(b), atol=1e-9)
 
 
-@pytest.mark.parametrize("folder, draught", [("seed002_swath", 9.01), ("catamaran", 2.5)])
-def test_shipped_twin_hull_stl_slices_back_to_the_hull(folder, draught):
-    pytest.importorskip("trimesh")
+@pytest.mark.parametrize("folder", sorted(p.parent.name for p in (ROOT / "hulls").glob("*/case.toml")))
+def test_every_shipped_hull_has_an_stl_that_slices_back_to_it(folder):
+    """hulls/*/hull.stl (make_stl.py, make_multihull_hulls.py): closed, outward, under 1 MB, and cut at
+    the hull's stations it displaces what the hull does (the mesh rounds corners: -0.2 %)."""
+    trimesh = pytest.importorskip("trimesh")
     path = ROOT / "hulls" / folder / "hull.stl"
     assert path.stat().st_size < 1_000_000
-    hull = st.Hull.read(ROOT / "hulls" / folder / "hull.csv")
-    mesh = st.Hull.from_mesh(path, stations=list(hull.x))
-    v0, v1 = hull.hydrostatics(draught).volume, mesh.hydrostatics(draught).volume
-    assert v1 == pytest.approx(v0, rel=5e-3)
+    mesh = trimesh.load(path)
+    assert mesh.is_watertight and mesh.is_winding_consistent and mesh.volume > 0
+    case = st.Case.read(ROOT / "hulls" / folder / "case.toml")
+    sliced = st.Hull.from_mesh(path, stations=list(case.hull.x))
+    v0 = case.hull.hydrostatics(case.draught, case.trim).volume
+    assert sliced.hydrostatics(case.draught, case.trim).volume == pytest.approx(v0, rel=5e-3)
 
 
 def test_shipped_swath_natural_periods_against_seed002_table1():
@@ -179,3 +183,95 @@ def test_shipped_catamaran_case_solves_with_finite_motions():
     assert np.all(np.isfinite(rao))
     # long head waves: the catamaran follows the surface (heave RAO -> 1)
     assert rao[0, res.wave_direction.values.tolist().index(180.0), 0, 2] == pytest.approx(1.0, abs=0.05)
+
+
+def test_body_plan_of_the_swath_draws_every_demihull_loop_closed():
+    import matplotlib
+    matplotlib.use("Agg")
+    from striptheory.plots.body_plan import body_plan
+
+    hull = st.Hull.read(SWATH / "hull.csv")
+    ax = body_plan(hull, draught=9.01)
+    loops = [ln.get_xydata() for ln in ax.get_lines() if len(ln.get_xydata()) > 3]
+    assert len(loops) == len(hull.x)
+    assert all(np.allclose(p[0], p[-1]) for p in loops)
+    # fore body on the right: the stations forward of Lpp/2 at y > 0, their pods round y = +12.19 m
+    assert max(p[:, 0].max() for p in loops) == pytest.approx(12.19 + 4.8377 / 2, abs=0.01)
+
+
+def test_crossflow_drag_damping_is_the_equivalent_linearisation_of_each_strip():
+    from striptheory.hydro.crossflow import DragStrips, drag_damping
+
+    x = np.array([-10.0, 0.0, 15.0])
+    strips = DragStrips(x=x, y=np.array([5.0, 5.0, -5.0]), z=np.array([-6.0, -6.0, -6.0]), weight=np.array([2.0, 3.0, 4.0]),
+                        breadth=np.array([4.0, 4.0, 3.0]), height=np.array([9.0, 9.0, 9.0]))
+    eta = np.zeros(6, complex)
+    eta[2] = 0.7 * np.exp(0.3j)        # heave only, m per m of wave
+    w, za, rho, cd = 0.6, 2.0, 1025.0, 1.2
+    B = drag_damping(eta, np.array(w), strips, rho=rho, cd_vertical=cd, cd_lateral=0.0, wave_amplitude=za)
+    # every strip moves with v_a = w |eta3| zeta_a: B33 = 8/(3 pi) 1/2 rho Cd sum(D dx) v_a, B35 = -sum x ..., B34 = sum y ...
+    c = 8 / (3 * np.pi) * 0.5 * rho * cd * w * 0.7 * za * strips.breadth * strips.weight
+    assert B[2, 2] == pytest.approx(c.sum())
+    assert B[2, 4] == pytest.approx(-(c * x).sum()) and B[4, 4] == pytest.approx((c * x**2).sum())
+    assert B[2, 3] == pytest.approx((c * strips.y).sum())
+    assert np.allclose(B, B.T) and np.all(np.linalg.eigvalsh(B) >= -1e-9 * B[2, 2])   # dissipative
+    # it dissipates per cycle what the quadratic drag does: (8/(3 pi)) is the Fourier mean of |cos| cos^2
+    t = np.linspace(0, 2 * np.pi, 200001)
+    assert np.trapezoid(np.abs(np.cos(t)) * np.cos(t) ** 2, t) / np.trapezoid(np.cos(t) ** 2, t) == pytest.approx(8 / (3 * np.pi), rel=1e-6)
+
+
+def _drag_case(**drag):
+    import dataclasses
+
+    case = st.Case.read(SWATH / "fins.toml")
+    return dataclasses.replace(case, speeds=case.speeds[:1], fins=[], crossflow_drag=drag)
+
+
+def test_crossflow_drag_solve_is_a_fixed_point_and_bounds_the_bare_swath_heave():
+    from striptheory.geometry.hydrostatics import integration_weights
+    from striptheory.hydro.crossflow import drag_damping, drag_strips
+
+    case = _drag_case(cd_vertical=1.0, cd_lateral=1.0, wave_amplitude=1.0)
+    res = st.solve(case)
+    stations = case.hull.underwater_sections(case.draught, case.trim)
+    x = np.array([s.x for s in stations]) - case.motion_origin()[0]
+    strips = drag_strips(stations, x, integration_weights(x))
+    eta = res.rao_per_amplitude.values
+    B = drag_damping(eta, res.omega_e.values, strips, rho=case.rho, cd_vertical=1.0, cd_lateral=1.0, wave_amplitude=1.0)
+    stored = res.viscous_damping.values
+    assert np.abs(B - stored).max() <= 1e-3 * np.abs(stored).max()
+    # the viscous damping is part of the solved impedance (dataset order [radiating, influenced]:
+    # Z^T . rao = F), and the stored parts rebuild it
+    Z = res.impedance.values
+    F = res.excitation_force.values
+    assert np.allclose(np.einsum("...ji,...j->...i", Z, eta), F, rtol=1e-6, atol=1e-6 * np.abs(F).max())
+    we = res.omega_e.values[..., None, None]
+    rebuilt = (-(we**2) * (res.inertia_matrix.values + res.added_mass.values) + res.restoring.values
+               + 1j * we * (res.radiation_damping.values + res.viscous_damping.values) + res.extra_impedance.values)
+    assert np.allclose(rebuilt, Z, rtol=1e-10, atol=1e-9 * np.abs(Z).max())
+    bare = st.solve(_drag_case())
+    h0 = np.abs(bare.rao.values[0, 0, :, 2]).max()
+    h1 = np.abs(res.rao.values[0, 0, :, 2]).max()
+    assert h1 < 0.5 * h0                 # 8.26 -> 2.37 m/m at 12.5 kn (docs/swath.md)
+    # quadratic drag: the response per unit wave falls with the wave amplitude (drag-dominated
+    # resonance: like zeta_a^-1/2, so between 1/sqrt(2) and 1 for twice the waves)
+    r2 = np.abs(st.solve(_drag_case(cd_vertical=1.0, cd_lateral=1.0, wave_amplitude=2.0)).rao.values[0, 0, :, 2]).max()
+    assert 1 / np.sqrt(2) - 0.02 < r2 / h1 < 0.95
+
+
+def test_crossflow_drag_table_is_validated():
+    import tomllib
+
+    text = (SWATH / "fins.toml").read_text().replace("cd_vertical = 1.0", "cd_vertical = -1.0")
+    path = SWATH / "fins.toml"
+    data = tomllib.loads(text)
+    assert data["crossflow_drag"]["cd_vertical"] == -1.0
+    tmp = Path(__import__("tempfile").mkdtemp())
+    (tmp / "hull.csv").write_bytes((SWATH / "hull.csv").read_bytes())
+    (tmp / "case.toml").write_text(text)
+    with pytest.raises(InputError, match=r"\[crossflow_drag\] cd_vertical = -1.0"):
+        st.Case.read(tmp / "case.toml")
+    (tmp / "case.toml").write_text(text.replace("cd_vertical = -1.0", "cd_vertcal = 1.0"))
+    with pytest.raises(InputError, match="cd_vertcal"):
+        st.Case.read(tmp / "case.toml")
+    assert path.exists()

@@ -109,6 +109,7 @@ def swath_stations(*, pod_length, pod_diameter, nose_length, tail_length, strut_
                         np.linspace(xa + Ls, L, n_end_stations + 1)[1:]])
     geo = dict(pod_length=L, pod_diameter=D, nose_length=nose, tail_length=tail)
     radius = pod_radius(x, **geo)
+    radius[radius < 1e-6 * D] = 0.0         # the tips: no section (round-off would leave a tangle)
     half = strut_half_thickness(x, strut_aft=xa, strut_length=Ls, strut_thickness=t, strut_fullness=p)
     yc, zc = 0.5 * s, 0.5 * D
     bad = np.flatnonzero(half >= 0.98 * np.maximum(radius, 1e-12))

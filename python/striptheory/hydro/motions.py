@@ -47,7 +47,7 @@ from typing import Callable, Sequence
 import numpy as np
 import xarray as xr
 
-from striptheory.hydro import strip
+from striptheory.hydro import crossflow, strip
 from striptheory.progress import staged
 from striptheory.errors import InputError, NumericalError
 
@@ -253,6 +253,7 @@ def solve_motions(
     contours: Sequence[Sequence[np.ndarray]] | None = None,
     diffraction: str = "direct",
     roll_damping: dict | None = None,
+    crossflow_drag: dict | None = None,
     impedance_terms=(),
     excitation_terms=(),
     omega_e_grid=None,
@@ -286,6 +287,10 @@ def solve_motions(
         iterations=40, wave_spectrum=S(omega)). Quadratic and function damping are linearised at the
         roll amplitude of regular waves of amplitude zeta_a: B44_eq = B1 + 8/(3 pi) w_e phi_a B2,
         iterated; with wave_spectrum, on the irregular-sea roll statistics (_solve_with_roll_damping).
+    crossflow_drag : dict(strips=hydro.crossflow.DragStrips, cd_vertical, cd_lateral, wave_amplitude=zeta_a
+        (m, default 1), iterations=60): viscous cross-flow drag of pods and struts linearised at the
+        response to waves of amplitude zeta_a (hydro.crossflow), iterated with the roll damping; the
+        6 x 6 result is part of viscous_damping.
     impedance_terms, excitation_terms : sequences of arrays broadcastable to (speed, direction,
         omega, 6, 6) [equation, motion] / (..., 6), or callables(omega_e=, speed=, heading_rad=,
         wave_number=) (arrays of shape (speed, direction, omega), omega_e signed) returning them;
@@ -335,12 +340,25 @@ def solve_motions(
     A, B = hydro["added_mass"], hydro["radiation_damping"]
     Z = -(wz**2) * (M + A) + 1j * wz * B + C + Z_extra
     B44_extra, eta = _solve_with_roll_damping(Z, F, cond.omega_eval, cond.U, M, A, C, roll_damping or {}, cond.omega)
+    B_drag = np.zeros(B.shape)
+    if crossflow_drag:
+        drag = crossflow.check_options(crossflow_drag)
+        for _ in range(drag["iterations"]):
+            new = crossflow.drag_damping(eta, cond.omega_eval, drag["strips"], rho=rho, cd_vertical=drag["cd_vertical"],
+                                         cd_lateral=drag["cd_lateral"], wave_amplitude=drag["wave_amplitude"])
+            converged = np.allclose(new, B_drag, rtol=1e-6, atol=1e-9 * max(float(np.abs(new).max()), 1.0))
+            B_drag = 0.5 * (B_drag + new)   # relaxation, as for the roll damping
+            B44_extra, eta = _solve_with_roll_damping(Z + 1j * wz * B_drag, F, cond.omega_eval, cond.U, M, A, C,
+                                                      roll_damping or {}, cond.omega)
+            if converged:
+                break
+        Z = Z + 1j * wz * B_drag
     if not np.all(np.isfinite(eta)):
         raise NumericalError("motions: the equations of motion gave non-finite responses (singular impedance?)")
     report(1.0, "done")
 
-    viscous = np.zeros(B.shape)
-    viscous[..., 3, 3] = B44_extra
+    viscous = B_drag.copy()
+    viscous[..., 3, 3] += B44_extra
     Z_solved = Z.copy()
     Z_solved[..., 3, 3] += 1j * cond.omega_eval * B44_extra
     parts = dict(hydro, viscous_damping=viscous, extra_impedance=Z_extra, extra_excitation=F_extra,

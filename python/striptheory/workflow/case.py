@@ -34,6 +34,7 @@ _TABLES = {
     "environment": {"rho", "g", "depth"},
     "conditions": {"speeds", "froude_numbers", "wave_directions", "omega", "wavelength_over_length"},
     "roll_damping": None,     # free-form: the roll-damping module validates its parameters
+    "crossflow_drag": {"cd_vertical", "cd_lateral", "wave_amplitude"},
     "fins": None,
     "points": None,
     "output": {"file", "plots"},
@@ -133,6 +134,7 @@ class Case:
     g: float = 9.81
     water_depth: float = math.inf
     roll_damping: dict = field(default_factory=dict)
+    crossflow_drag: dict = field(default_factory=dict)
     fins: list = field(default_factory=list)
     points: list = field(default_factory=list)
     output: dict = field(default_factory=dict)
@@ -277,6 +279,10 @@ class Case:
             _fail(where, "[roll_damping]", roll, "a table")
         if "method" in roll and roll["method"] not in ROLL_DAMPING_METHODS:
             _fail(where, "[roll_damping] method", roll["method"], f"one of {ROLL_DAMPING_METHODS}")
+        drag = dict(data.get("crossflow_drag", {}))
+        for key, value in drag.items():
+            drag[key] = _number(where, f"[crossflow_drag] {key}", value, positive=key == "wave_amplitude",
+                                nonnegative=True)
         fins = data.get("fins", [])
         if not isinstance(fins, list) or not all(isinstance(f, dict) for f in fins):
             _fail(where, "[[fins]]", fins, "an array of tables ([[fins]] entries)")
@@ -290,7 +296,7 @@ class Case:
             _fail(where, "[output] plots", output["plots"], "true or false")
         return cls(hull=hull, draught=draught, trim=trim, mass=mass, speeds=speeds,
                    wave_directions=directions, omega=omega, rho=rho, g=g, water_depth=water_depth,
-                   roll_damping=roll, fins=fins, points=points, output=output, path=path,
+                   roll_damping=roll, crossflow_drag=drag, fins=fins, points=points, output=output, path=path,
                    time_domain=_read_time_domain_table(where, data.get("time_domain", {})))
 
 

@@ -20,6 +20,7 @@ from striptheory.errors import InputError, StripTheoryError
 from striptheory.geometry.hydrostatics import integration_weights
 from striptheory.geometry.limits import check_panels
 from striptheory.geometry.section import Section
+from striptheory.hydro.crossflow import drag_strips
 from striptheory.hydro.frequency_grid import DEFAULT_TOLERANCE, FrequencyGrids
 from striptheory.hydro.motions import encounter_conditions, solve_motions
 from striptheory.hydro.roll_damping import ikeda_damping_function
@@ -185,6 +186,8 @@ def solve(case, *, method: str = "auto", diffraction: str | None = None, panels=
         weights=integration_weights(x),
         contours=[s.contours for s in stations], diffraction=diffraction,
         roll_damping=roll_options,
+        crossflow_drag=dict(strips=drag_strips(stations, x, integration_weights(x)), **case.crossflow_drag)
+        if case.crossflow_drag else None,
         impedance_terms=impedance_terms, excitation_terms=excitation_terms,
         omega_e_grid=omega_e_grid, points=points or None, progress=progress,
     )
