@@ -37,7 +37,8 @@ above the baseline (small-angle: sections stay perpendicular to the baseline).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import dataclasses
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -68,6 +69,9 @@ from striptheory.geometry.limits import (
 from striptheory.geometry.offsets import stations_from_offsets
 from striptheory.geometry.section import Section
 
+#: Conditions whose hydrostatics a Hull keeps (Hull.hydrostatics).
+HYDROSTATICS_CACHE_SIZE = 64
+
 
 @dataclass(frozen=True)
 class UnderwaterStation:
@@ -91,6 +95,9 @@ class UnderwaterStation:
     waterline_inertia: float  #: transverse second moment of the waterline breadth about y = 0, m^3
     waterline_y: tuple = ()   #: port-side waterline points y (m): one per half contour, two per demihull
     kinds: tuple = ()         #: per contour: "centre_half", "demihull", "submerged", "centre_submerged"
+    #: the contours as a validated Section (built by the hull's solvability check; None when
+    #: dry or not resampled): solvers reuse it instead of validating and panelling again
+    section: object = field(default=None, compare=False, repr=False)
 
 
 # --------------------------------------------------------------------------------------------
@@ -458,21 +465,20 @@ class Hull:
                 contours.append(sec)
                 wets.append(wet)
                 kinds.append(kind)
-            if contours and n_points is not None:
-                self._check_solvable(i, h, contours, wets)
+            section = self._check_solvable(i, h, contours, wets) if contours and n_points is not None else None
             cz_sec = moment / area - h if area > 0 else 0.0
             result.append(UnderwaterStation(
                 index=i, x=float(self.x[i]), contours=contours, beam=float(beam),
                 draught=float(h - lowest), area=float(area), waterline_z=float(h),
                 centroid_z=float(cz_sec), girth=float(girth), waterline_inertia=float(inertia),
-                waterline_y=tuple(wl_y), kinds=tuple(kinds)))
+                waterline_y=tuple(wl_y), kinds=tuple(kinds), section=section))
         return result
 
     def _check_solvable(self, i, h, contours, wets):
         """The core's checks of station i's immersed contours (what the section solver gets), its
         refusal located by file, station, x and, for a contour that crosses itself, where."""
         try:
-            Section(contours)
+            return Section(contours)
         except GeometryError as exc:
             where = f"{self.source}: " if self.source else ""
             located = f"{where}station {i} (x = {self.x[i]:g} m) below the waterline z = {h:g} m"
@@ -503,7 +509,30 @@ class Hull:
                      kg: float | None = None, integration: str = "spline") -> Hydrostatics:
         """Hydrostatic particulars at mean draught ``draught`` (m) and ``trim`` (m, by the stern +).
         ``rho`` kg/m^3, ``g`` m/s^2, ``kg`` (VCG above base, m) gives the GM values.
-        ``integration`` along x: "spline" (default), "pchip" or "trapezoid" (module docstring)."""
+        ``integration`` along x: "spline" (default), "pchip" or "trapezoid" (module docstring).
+
+        Kept per condition (a case asks for the same one several times: its mass, restoring
+        matrix, roll damping and summary); a Hull does not change after it is built."""
+        try:
+            key = (float(draught), float(trim), float(rho), float(g), str(integration))
+        except (TypeError, ValueError):     # not numbers: the checks inside say what was expected
+            key = None
+        cache = self.__dict__.setdefault("_hydrostatics_cache", {})
+        hs = cache.get(key) if key is not None else None
+        if hs is None:
+            hs = self._hydrostatics(draught, trim, rho, g, integration)
+            if key is not None:
+                if len(cache) >= HYDROSTATICS_CACHE_SIZE:   # a draught search asks for many conditions
+                    cache.clear()
+                cache[key] = hs
+        if kg is None:
+            return hs
+        return dataclasses.replace(hs, kg=kg, gm_t=hs.kmt - kg, gm_l=hs.kml - kg)
+
+    def _hydrostatics(self, draught: float, trim: float, rho: float, g: float, integration: str) -> Hydrostatics:
+        """The particulars of :meth:`hydrostatics` without kg (no GM values)."""
+        kg = None
+
         def integ(v):
             return self.integrate(v, integration)
 
