@@ -275,3 +275,37 @@ def test_crossflow_drag_table_is_validated():
     with pytest.raises(InputError, match="cd_vertcal"):
         st.Case.read(tmp / "case.toml")
     assert path.exists()
+
+
+def test_crossflow_drag_irregular_sea_linearisation_is_a_fixed_point_on_the_velocity_statistics():
+    import dataclasses
+
+    from striptheory.geometry.hydrostatics import integration_weights
+    from striptheory.hydro.crossflow import DragStrips, drag_damping, drag_strips
+
+    # one strip: sqrt(8/pi) 1/2 rho C_D D dx sigma_v, sigma_v^2 = int w_e^2 |eta3|^2 S d omega
+    w = np.linspace(0.3, 1.2, 31)
+    eta = np.zeros((1, 1, w.size, 6), complex)
+    eta[..., 2] = 1.0 / (1.0 + 1j * (w - 0.7) * 5)
+    S = 2.0 * np.exp(-((w - 0.6) / 0.2) ** 2)
+    one = DragStrips(x=np.array([0.0]), y=np.array([0.0]), z=np.array([-5.0]), weight=np.array([2.0]),
+                     breadth=np.array([3.0]), height=np.array([1.0]))
+    B = drag_damping(eta, w[None, None, :], one, rho=1025.0, cd_vertical=0.8, cd_lateral=0.0, wave_spectrum=S, omega=w)
+    sigma = np.sqrt(np.trapezoid(w**2 * np.abs(eta[0, 0, :, 2]) ** 2 * S, w))
+    assert np.allclose(B[0, 0, :, 2, 2], np.sqrt(8 / np.pi) * 0.5 * 1025.0 * 0.8 * 3.0 * 2.0 * sigma)
+    # the shipped SWATH in a sea of Hs 4 m: the solve's damping is the one of its own response
+    case = _drag_case(cd_vertical=1.0, cd_lateral=1.0)
+    omega = np.asarray(case.omega, dtype=float)
+    hs, tp = 4.0, 12.0
+    wp = 2 * np.pi / tp
+    spectrum = 5 / 16 * hs**2 * wp**4 / omega**5 * np.exp(-1.25 * (wp / omega) ** 4)     # Bretschneider
+    case = dataclasses.replace(case, crossflow_drag=dict(cd_vertical=1.0, cd_lateral=1.0, wave_spectrum=spectrum))
+    res = st.solve(case)
+    stations = case.hull.underwater_sections(case.draught, case.trim)
+    x = np.array([s.x for s in stations]) - case.motion_origin()[0]
+    again = drag_damping(res.rao_per_amplitude.values, res.omega_e.values, drag_strips(stations, x, integration_weights(x)),
+                         rho=case.rho, cd_vertical=1.0, cd_lateral=1.0, wave_spectrum=spectrum, omega=omega)
+    stored = res.viscous_damping.values
+    assert np.abs(again - stored).max() <= 1e-3 * np.abs(stored).max()
+    # one damping for the whole sea: the same B at every wave frequency of a speed and direction
+    assert np.allclose(stored[0, 0, :, 2, 2], stored[0, 0, 0, 2, 2], rtol=1e-12) and stored[0, 0, 0, 2, 2] > 0

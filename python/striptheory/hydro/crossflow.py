@@ -67,23 +67,36 @@ def drag_strips(stations, x, weights) -> DragStrips:
 
 
 def drag_damping(eta, omega_e, strips: DragStrips, *, rho: float, cd_vertical: float, cd_lateral: float,
-                 wave_amplitude: float) -> np.ndarray:
-    """Equivalent linear damping matrices (..., 6, 6) for responses eta (..., 6) per unit wave
-    amplitude at encounter frequencies omega_e (...)."""
+                 wave_amplitude: float = 1.0, wave_spectrum=None, omega=None) -> np.ndarray:
+    """Equivalent linear damping matrices (..., 6, 6) for responses eta (speed, direction, omega, 6)
+    per unit wave amplitude at encounter frequencies omega_e (speed, direction, omega).
+
+    Regular waves: 8/(3 pi) 1/2 rho C_D D |v_a| with v_a = omega_e |P . eta| zeta_a. Irregular seas
+    (``wave_spectrum`` S(omega), m^2 s/rad, broadcastable to omega_e, on the wave frequencies
+    ``omega``): sqrt(8/pi) 1/2 rho C_D D sigma_v, sigma_v^2 = int omega_e^2 |P . eta|^2 S d omega (over
+    the WAVE frequency, trapezoid) per speed and direction: the stochastic linearisation of a
+    Gaussian velocity, as the roll damping's."""
     vertical, lateral = strips.shapes()
+    w_e = np.abs(np.asarray(omega_e))
     out = 0.0
     for shape, cd, size in ((vertical, cd_vertical, strips.breadth), (lateral, cd_lateral, strips.height)):
         if cd == 0.0:
             continue
-        v_a = np.abs(np.asarray(omega_e)[..., None]) * np.abs(eta @ shape.T) * wave_amplitude     # (..., n)
-        coeff = 8.0 / (3.0 * np.pi) * 0.5 * rho * cd * size * strips.weight                        # (n,)
-        out = out + np.einsum("...n,ni,nj->...ij", v_a * coeff, shape, shape)
+        speed = w_e[..., None] * np.abs(eta @ shape.T)                                           # (..., n)
+        if wave_spectrum is None:
+            v = 8.0 / (3.0 * np.pi) * speed * wave_amplitude
+        else:
+            power = speed**2 * np.broadcast_to(np.asarray(wave_spectrum, dtype=float), w_e.shape)[..., None]
+            sigma = np.sqrt(np.trapezoid(power, np.asarray(omega, dtype=float), axis=-2))        # (S, D, n)
+            v = np.sqrt(8.0 / np.pi) * np.broadcast_to(sigma[..., None, :], speed.shape)
+        coeff = 0.5 * rho * cd * size * strips.weight                                            # (n,)
+        out = out + np.einsum("...n,ni,nj->...ij", v * coeff, shape, shape)
     return np.broadcast_to(out, np.shape(eta)[:-1] + (6, 6)) if np.ndim(out) else np.zeros(np.shape(eta)[:-1] + (6, 6))
 
 
 def check_options(options: dict) -> dict:
     """The ``crossflow_drag`` options of hydro.motions.solve_motions, validated."""
-    known = {"strips", "cd_vertical", "cd_lateral", "wave_amplitude", "iterations"}
+    known = {"strips", "cd_vertical", "cd_lateral", "wave_amplitude", "iterations", "wave_spectrum"}
     unknown = sorted(set(options) - known)
     if unknown:
         raise InputError(f"crossflow_drag: unknown key(s) {unknown}; expected some of {sorted(known)}")
@@ -98,4 +111,10 @@ def check_options(options: dict) -> dict:
     if out["wave_amplitude"] <= 0:
         raise InputError(f"crossflow_drag: wave_amplitude = {out['wave_amplitude']!r} m; expected > 0")
     out["iterations"] = int(out.get("iterations", 60))
+    spectrum = out.get("wave_spectrum")
+    if spectrum is not None:
+        spectrum = np.asarray(spectrum, dtype=float)
+        if np.any(spectrum < 0) or not np.all(np.isfinite(spectrum)):
+            raise InputError("crossflow_drag: wave_spectrum: expected finite spectral densities >= 0 (m^2 s/rad)")
+        out["wave_spectrum"] = spectrum
     return out

@@ -288,8 +288,9 @@ def solve_motions(
         roll amplitude of regular waves of amplitude zeta_a: B44_eq = B1 + 8/(3 pi) w_e phi_a B2,
         iterated; with wave_spectrum, on the irregular-sea roll statistics (_solve_with_roll_damping).
     crossflow_drag : dict(strips=hydro.crossflow.DragStrips, cd_vertical, cd_lateral, wave_amplitude=zeta_a
-        (m, default 1), iterations=60): viscous cross-flow drag of pods and struts linearised at the
-        response to waves of amplitude zeta_a (hydro.crossflow), iterated with the roll damping; the
+        (m, default 1), iterations=60, wave_spectrum=S(omega)): viscous cross-flow drag of pods and
+        struts linearised at the response to waves of amplitude zeta_a, or with wave_spectrum on the
+        irregular-sea velocity statistics (hydro.crossflow), iterated with the roll damping; the
         6 x 6 result is part of viscous_damping.
     impedance_terms, excitation_terms : sequences of arrays broadcastable to (speed, direction,
         omega, 6, 6) [equation, motion] / (..., 6), or callables(omega_e=, speed=, heading_rad=,
@@ -345,7 +346,8 @@ def solve_motions(
         drag = crossflow.check_options(crossflow_drag)
         for _ in range(drag["iterations"]):
             new = crossflow.drag_damping(eta, cond.omega_eval, drag["strips"], rho=rho, cd_vertical=drag["cd_vertical"],
-                                         cd_lateral=drag["cd_lateral"], wave_amplitude=drag["wave_amplitude"])
+                                         cd_lateral=drag["cd_lateral"], wave_amplitude=drag["wave_amplitude"],
+                                         wave_spectrum=drag.get("wave_spectrum"), omega=cond.omega)
             converged = np.allclose(new, B_drag, rtol=1e-6, atol=1e-9 * max(float(np.abs(new).max()), 1.0))
             B_drag = 0.5 * (B_drag + new)   # relaxation, as for the roll damping
             B44_extra, eta = _solve_with_roll_damping(Z + 1j * wz * B_drag, F, cond.omega_eval, cond.U, M, A, C,
