@@ -309,3 +309,34 @@ def test_crossflow_drag_irregular_sea_linearisation_is_a_fixed_point_on_the_velo
     assert np.abs(again - stored).max() <= 1e-3 * np.abs(stored).max()
     # one damping for the whole sea: the same B at every wave frequency of a speed and direction
     assert np.allclose(stored[0, 0, :, 2, 2], stored[0, 0, 0, 2, 2], rtol=1e-12) and stored[0, 0, 0, 2, 2] > 0
+
+
+def test_crossflow_drag_sea_from_the_case_file_is_the_python_apis_spectrum(tmp_path):
+    # [crossflow_drag] sea = { hs, tp } (gamma 1) against the Python API given the Bretschneider
+    # spectrum written out by hand: the same irregular-sea drag damping
+    import dataclasses
+
+    text = (SWATH / "fins.toml").read_text().replace(
+        "wave_amplitude = 1.0                  # m: linearised at the response to 1 m waves",
+        "sea = { hs = 4.0, tp = 12.0 }")
+    (tmp_path / "hull.csv").write_bytes((SWATH / "hull.csv").read_bytes())
+    (tmp_path / "case.toml").write_text(text)
+    case = st.Case.read(tmp_path / "case.toml")
+    assert case.crossflow_drag["sea"] == {"hs": 4.0, "tp": 12.0, "gamma": 1.0}
+    case = dataclasses.replace(case, speeds=case.speeds[:1], fins=[])
+    from_file = st.solve(case)
+    omega = np.asarray(case.omega, dtype=float)
+    wp = 2 * np.pi / 12.0
+    spectrum = 5 / 16 * 4.0**2 * wp**4 / omega**5 * np.exp(-1.25 * (wp / omega) ** 4)
+    by_hand = st.solve(dataclasses.replace(case, crossflow_drag=dict(cd_vertical=1.0, cd_lateral=1.0,
+                                                                      wave_spectrum=spectrum)))
+    B, B_ref = from_file.viscous_damping.values, by_hand.viscous_damping.values
+    assert np.abs(B_ref).max() > 0
+    assert np.abs(B - B_ref).max() <= 1e-8 * np.abs(B_ref).max()
+    for bad, message in (("sea = { hs = 4.0 }", "needs hs in m and tp in s"),
+                         ("sea = { hs = 4.0, tp = -1.0 }", r"sea.tp = -1.0"),
+                         ("sea = { hs = 4.0, tp = 12.0, gamma = 0.5 }", ">= 1"),
+                         ("sea = 4.0", "a table")):
+        (tmp_path / "case.toml").write_text(text.replace("sea = { hs = 4.0, tp = 12.0 }", bad))
+        with pytest.raises(InputError, match=message):
+            st.Case.read(tmp_path / "case.toml")

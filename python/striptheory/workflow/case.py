@@ -34,7 +34,7 @@ _TABLES = {
     "environment": {"rho", "g", "depth"},
     "conditions": {"speeds", "froude_numbers", "wave_directions", "omega", "wavelength_over_length"},
     "roll_damping": None,     # free-form: the roll-damping module validates its parameters
-    "crossflow_drag": {"cd_vertical", "cd_lateral", "wave_amplitude"},
+    "crossflow_drag": {"cd_vertical", "cd_lateral", "wave_amplitude", "sea"},
     "fins": None,
     "points": None,
     "output": {"file", "plots"},
@@ -281,6 +281,9 @@ class Case:
             _fail(where, "[roll_damping] method", roll["method"], f"one of {ROLL_DAMPING_METHODS}")
         drag = dict(data.get("crossflow_drag", {}))
         for key, value in drag.items():
+            if key == "sea":
+                drag[key] = _read_drag_sea(where, value)
+                continue
             drag[key] = _number(where, f"[crossflow_drag] {key}", value, positive=key == "wave_amplitude",
                                 nonnegative=True)
         fins = data.get("fins", [])
@@ -425,6 +428,25 @@ def _read_hull_file(where, table, hull_path, kwargs):
         return hull
     kwargs = {key: value for key, value in kwargs.items() if key != "format"}
     return Hull.read(hull_path, format=fmt, **frame, **kwargs)
+
+
+def _read_drag_sea(where: str, value) -> dict:
+    """[crossflow_drag] sea = { hs = .., tp = .., gamma = .. }: the long-crested JONSWAP sea (m, s;
+    gamma 1 = Bretschneider, the default) on whose velocity statistics the drag is linearised."""
+    if not isinstance(value, dict):
+        _fail(where, "[crossflow_drag] sea", value, "a table { hs = .., tp = .., gamma = .. } (m, s, -)")
+    unknown = sorted(set(value) - {"hs", "tp", "gamma"})
+    if unknown:
+        _fail(where, "[crossflow_drag] sea", value, f"the keys hs, tp and gamma only, not {unknown}")
+    for key in ("hs", "tp"):
+        if key not in value:
+            _fail(where, "[crossflow_drag] sea", value, f"{key} (the table needs hs in m and tp in s)")
+    sea = {key: _number(where, f"[crossflow_drag] sea.{key}", value[key], positive=True)
+           for key in ("hs", "tp")}
+    sea["gamma"] = _number(where, "[crossflow_drag] sea.gamma", value.get("gamma", 1.0), positive=True)
+    if sea["gamma"] < 1.0:
+        _fail(where, "[crossflow_drag] sea.gamma", sea["gamma"], "a JONSWAP peak enhancement >= 1")
+    return sea
 
 
 def _read_mass_table(where, table, hull, draught, trim, rho):

@@ -31,6 +31,7 @@ from striptheory.seakeeping.relative_motion import (
     stations_needed,
     waterline_solver_from_core,
 )
+from striptheory.seakeeping.spectra import Jonswap
 
 
 def _roll_damping_options(case, stations, hydrostatics):
@@ -185,8 +186,7 @@ def solve(case, *, method: str = "auto", diffraction: str | None = None, panels=
         weights=integration_weights(x),
         contours=[s.contours for s in stations], diffraction=diffraction,
         roll_damping=roll_options,
-        crossflow_drag=dict(strips=drag_strips(stations, x, integration_weights(x)), **case.crossflow_drag)
-        if case.crossflow_drag else None,
+        crossflow_drag=_crossflow_options(case, stations, x) if case.crossflow_drag else None,
         impedance_terms=impedance_terms, excitation_terms=excitation_terms,
         omega_e_grid=omega_e_grid, points=points or None, progress=progress,
     )
@@ -207,6 +207,16 @@ def solve(case, *, method: str = "auto", diffraction: str | None = None, panels=
         ds.attrs.update(grid_tolerance=float(grid_tolerance),
                         **{f"grid_{name}": np.asarray(value) for name, value in grid.items()})
     return ds
+
+
+def _crossflow_options(case, stations, x) -> dict:
+    """solve_motions' crossflow_drag options from the case's [crossflow_drag] table: its sea
+    (hs, tp, gamma) becomes the JONSWAP spectrum at the case's wave frequencies."""
+    options = dict(case.crossflow_drag)
+    sea = options.pop("sea", None)
+    if sea is not None:
+        options["wave_spectrum"] = Jonswap(sea["hs"], sea["tp"], gamma=sea["gamma"])(np.asarray(case.omega, float))
+    return dict(strips=drag_strips(stations, x, integration_weights(x)), **options)
 
 
 def case_points_motion_frame(case, points=None) -> dict:
