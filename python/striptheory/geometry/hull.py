@@ -531,7 +531,6 @@ class Hull:
 
     def _hydrostatics(self, draught: float, trim: float, rho: float, g: float, integration: str) -> Hydrostatics:
         """The particulars of :meth:`hydrostatics` without kg (no GM values)."""
-        kg = None
 
         def integ(v):
             return self.integrate(v, integration)
@@ -579,8 +578,8 @@ class Hull:
             transverse_inertia=i_t, longitudinal_inertia=i_l, bm_t=bm_t, bm_l=bm_l, kmt=kmt,
             kml=kml, length_waterline=lwl, beam_waterline=bwl, midship_area=a_mid, cb=cb,
             cp=volume / (a_mid * lpp) if a_mid > 0 else float("nan"), cm=cm,
-            cw=awp / (lpp * bwl), wetted_surface=wetted, wetted_girth_integral=integ(girth) + ends, kg=kg,
-            gm_t=None if kg is None else kmt - kg, gm_l=None if kg is None else kml - kg)
+            cw=awp / (lpp * bwl), wetted_surface=wetted, wetted_girth_integral=integ(girth) + ends, kg=None,
+            gm_t=None, gm_l=None)
 
     def _ruled_wetted_area(self, draught, trim, n_girth: int = 64) -> float:
         """Both sides' area of the ruled surface joining neighbouring stations' wetted contours."""
