@@ -47,8 +47,25 @@ def wigley_case(n_speeds=4, n_headings=13, n_frequencies=60, own_grid=False):
                    rho=1000.0, roll_damping={"method": "linear", "fraction_critical": 0.05})
 
 
-def timed_solve(case, method, repeat=1):
-    """(fastest total s, its time in the core s, dataset): the core's share from the core calls."""
+def s175_case():
+    """The S-175 container ship (24 stations, no two alike) on the standard case's grid scaled to
+    its length: 4 speeds Fn 0-0.4, 13 headings, 60 wavelengths lambda/L 3 -> 0.25."""
+    import dataclasses
+
+    import striptheory as st
+    from striptheory.workflow.case import wave_frequency_from_wavelength
+
+    case = st.Case.read(ROOT / "hulls" / "s175" / "case.toml")
+    L = case.hull.length
+    return dataclasses.replace(
+        case, speeds=np.linspace(0.0, 0.4, 4) * np.sqrt(9.81 * L), wave_directions=np.linspace(0.0, 180.0, 13),
+        omega=np.sort(wave_frequency_from_wavelength(np.linspace(3.0, 0.25, 60) * L, 9.81)))
+
+
+def timed_solve(make_case, method, repeat=1):
+    """(fastest total s, its time in the core s, dataset) of solving a fresh ``make_case()`` each
+    repeat (no hull cut or hydrostatics cached from the last one): the core's share from the core
+    calls."""
     import striptheory._core as core
     from striptheory.workflow.solve import solve
 
@@ -70,6 +87,7 @@ def timed_solve(case, method, repeat=1):
         for n in names:
             setattr(core, n, wrap(originals[n]))
         for _ in range(repeat):
+            case = make_case()
             spent.clear()
             t0 = time.process_time()
             ds = solve(case, method=method)
@@ -112,23 +130,32 @@ def main(argv=None):
 
     import tempfile
 
+    from striptheory.geometry.section import identical_sections
+
     print(f"import striptheory: {import_time():.3f} s")
     with tempfile.TemporaryDirectory() as tmp:
         print(f"striptheory run hulls/wigley1/case.toml --no-plots (whole process): {run_time(Path(tmp)):.3f} s; "
               f"without dask installed: {run_time(Path(tmp), hide_dask=True):.3f} s")
 
-    for label, own in (("PDStrip grid (lambda/L 3 -> 0.25)", False), ("own grid (omega 1.5-12 rad/s)", True)):
-        case = wigley_case(own_grid=own)
-        total, core_time, ds = timed_solve(case, "grid", args.repeat)
+    cases = (("PDStrip grid (lambda/L 3 -> 0.25)", lambda: wigley_case()),
+             ("own grid (omega 1.5-12 rad/s)", lambda: wigley_case(own_grid=True)),
+             ("the same PDStrip grid on the S-175 (no two stations alike)", s175_case))
+    for label, make_case in cases:
+        total, core_time, ds = timed_solve(make_case, "grid", args.repeat)
         n_unique = np.unique(np.maximum(np.abs(ds.omega_e.values), ds.attrs["omega_e_floor"])).size
+        n_sections = ds.attrs["grid_nodes"].size
+        c = make_case()
+        same = identical_sections([st.contours for st in c.hull.underwater_sections(c.draught, c.trim)])
+        n_wet, n_distinct = int((same >= 0).sum()), int(np.unique(same[same >= 0]).size)
         print(f"\nstandard case, {label}: {ds.sizes['speed']} speeds x {ds.sizes['wave_direction']} headings x "
-              f"{ds.sizes['omega']} frequencies ({n_unique} unique encounter frequencies), 21 sections")
+              f"{ds.sizes['omega']} frequencies ({n_unique} unique encounter frequencies), {n_sections} sections, "
+              f"{n_wet} immersed, {n_distinct} distinct (identical sections are solved once)")
         print(f"  grid path:  {total:.3f} s in process, core {core_time:.3f} s ({100 * core_time / total:.0f} %); "
               f"grid nodes per station {int(ds.attrs['grid_nodes'].min())}-{int(ds.attrs['grid_nodes'].max())}, "
               f"panels {sorted(set(int(p) for p in ds.attrs['grid_panels'] if p > 0))}, "
               f"estimated interpolation error <= {np.nanmax(ds.attrs['grid_interpolation_error']):.1e} of the peak")
         if not args.quick:
-            t_exact, c_exact, dx = timed_solve(case, "exact", 1)
+            t_exact, c_exact, dx = timed_solve(make_case, "exact", 1)
             diff = {dof: float(np.abs(ds.rao.sel(dof=dof) - dx.rao.sel(dof=dof)).max()
                                / max(float(np.abs(dx.rao.sel(dof=dof)).max()), 1e-300)) for dof in ds.dof.values}
             print(f"  exact path: {t_exact:.3f} s (core {c_exact:.3f} s); grid is {t_exact / total:.1f}x faster; "
@@ -140,8 +167,7 @@ def main(argv=None):
     if args.quick:
         sizes = sizes[:2] + sizes[3:4] + sizes[5:6]
     for n_s, n_h, n_f in sizes:
-        case = wigley_case(n_s, n_h, n_f)
-        total, core_time, _ = timed_solve(case, "grid", 1)
+        total, core_time, _ = timed_solve(lambda: wigley_case(n_s, n_h, n_f), "grid", 1)
         n = n_s * n_h * n_f
         base = base or (total, n)
         print(f"  {n_s:3d} speeds x {n_h:3d} headings x {n_f:3d} frequencies = {n:6d} combinations: {total:7.3f} s "

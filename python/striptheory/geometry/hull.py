@@ -427,6 +427,9 @@ class Hull:
         Contours are in the section frame (z = 0 at the local waterline); see UnderwaterStation."""
         h_all = self._check_draught(draught, trim)
         result = []
+        # stations alike (fore and aft of a symmetric hull, a parallel middle body) are resampled
+        # and validated once: the same wetted polyline gives the same points and Section
+        resampled, sections = {}, {}
         for i, h in enumerate(h_all):
             contours, area, moment, girth, beam, inertia, wl_y, kinds = [], 0.0, 0.0, 0.0, 0.0, 0.0, [], []
             lowest, wets = h, []
@@ -454,7 +457,13 @@ class Hull:
                 inertia += inert
                 lowest = min(lowest, float(wet[:, 1].min()))
                 surface = kind in ("centre_half", "demihull")
-                sec = wet if n_points is None else resample_polyline(wet, n_points, waterline_end=surface)
+                if n_points is None:
+                    sec = wet
+                else:
+                    key = (wet.tobytes(), wet.shape, n_points, surface)
+                    if key not in resampled:
+                        resampled[key] = resample_polyline(wet, n_points, waterline_end=surface)
+                    sec = resampled[key]
                 sec = sec - np.array([0.0, h])
                 if kind == "submerged":
                     sec = closed_loop(sec)          # the core closes a loop itself
@@ -465,7 +474,12 @@ class Hull:
                 contours.append(sec)
                 wets.append(wet)
                 kinds.append(kind)
-            section = self._check_solvable(i, h, contours, wets) if contours and n_points is not None else None
+            section = None
+            if contours and n_points is not None:
+                key = tuple((c.tobytes(), c.shape) for c in contours)
+                if key not in sections:
+                    sections[key] = self._check_solvable(i, h, contours, wets)
+                section = sections[key]
             cz_sec = moment / area - h if area > 0 else 0.0
             result.append(UnderwaterStation(
                 index=i, x=float(self.x[i]), contours=contours, beam=float(beam),

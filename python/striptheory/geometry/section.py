@@ -32,7 +32,13 @@ from striptheory import _core
 from striptheory.errors import GeometryError
 from striptheory.geometry.limits import check_panels
 
-__all__ = ["Section"]
+__all__ = ["Section", "identical_sections", "IDENTICAL_SECTION_TOLERANCE"]
+
+#: Sections whose contours agree point by point within this fraction of their extent are one
+#: section (``identical_sections``): a fore-aft symmetric hull's stations x and -x, a parallel
+#: middle body, a SWATH's constant struts. The hydrodynamics of two such sections differs by
+#: rounding, so it is solved once.
+IDENTICAL_SECTION_TOLERANCE = 1e-12
 
 
 def _as_contour(c, index: int) -> np.ndarray:
@@ -147,3 +153,36 @@ class Section:
 
     def __repr__(self) -> str:
         return f"Section({len(self._contours)} contour(s), beam={self.beam:.4g} m, draught={self.draught:.4g} m)"
+
+
+def identical_sections(sections: Sequence) -> np.ndarray:
+    """Per station the index of the first station with the same section, -1 where it has none.
+
+    sections: per station a Section, a sequence of (n, 2) contours, or None / empty (a dry or
+    zero-breadth station). Two sections are the same when they have as many contours of as many
+    points and every coordinate agrees within IDENTICAL_SECTION_TOLERANCE of the larger extent
+    (largest |y|, |z|) of the two.
+    """
+    def contours_of(s):
+        if s is None:
+            return ()
+        return tuple(np.asarray(c, dtype=float) for c in (s.contours if isinstance(s, Section) else s))
+
+    firsts = np.full(len(sections), -1, dtype=int)
+    seen: list[tuple[int, tuple, float]] = []      # (index, contours, extent) of each distinct section
+    for i, s in enumerate(sections):
+        cs = contours_of(s)
+        if not cs:
+            continue
+        extent = max(float(np.abs(c).max()) for c in cs)
+        shapes = [c.shape for c in cs]
+        for j, other, other_extent in seen:
+            if [c.shape for c in other] == shapes and all(
+                    np.abs(a - b).max() <= IDENTICAL_SECTION_TOLERANCE * max(extent, other_extent)
+                    for a, b in zip(cs, other)):
+                firsts[i] = j
+                break
+        else:
+            seen.append((i, cs, extent))
+            firsts[i] = i
+    return firsts

@@ -23,6 +23,8 @@ coefficients and exciting forces of every combination are interpolated:
   16) up to nu l = RESOLVED_NU_GIRTH, each next one with twice the panels up to twice that, until
   nu_top; interpolation stencils stay inside a band (the node at a band's top is solved in both).
   The core refines further where its far-field energy check fails.
+* Identical sections (geometry.section.identical_sections: a fore-aft symmetric hull's stations x
+  and -x, a parallel middle body, constant struts) share one grid and its values.
 * Exciting forces by the Haskind relation (STF's own formulation): the core returns the radiation
   potentials psi_j per unit velocity at the nodes of its quadrature (port panels and their mirrors,
   Richardson's 2 X(N) - X(N/2) folded into the weights w; psi of a mirror node is s_j psi of its
@@ -57,7 +59,7 @@ import numpy as np
 from striptheory import _core
 from striptheory.errors import InputError
 from striptheory.geometry.curves import polyline_length
-from striptheory.geometry.section import Section
+from striptheory.geometry.section import Section, identical_sections
 from striptheory.hydro.section import DEFAULT_BODY_PANELS
 
 #: Top of the resolved range in omega_e^2 B / (2 g) (it may end lower where the panels resolve less).
@@ -93,17 +95,31 @@ def lagrange_weights(nodes_x: np.ndarray, x: np.ndarray, points: int = None):
     p = STENCIL if points is None else points
     i0 = np.clip(np.searchsorted(nodes_x, x) - p // 2, 0, nodes_x.size - p)
     idx = i0[..., None] + np.arange(p)
-    return idx, stencil_weights(nodes_x[idx], x)
+    # the denominators depend on the stencil only: once per stencil of the grid
+    starts = np.arange(nodes_x.size - p + 1)[:, None] + np.arange(p)
+    den = _denominators(nodes_x[starts])[i0]
+    return idx, _numerators(np.asarray(x)[..., None] - nodes_x[idx]) / den
 
 
 def stencil_weights(xn: np.ndarray, x: np.ndarray) -> np.ndarray:
     """Lagrange weights (..., p) of the stencils xn (..., p) at x (...)."""
+    return _numerators(np.asarray(x)[..., None] - xn) / _denominators(xn)
+
+
+def _numerators(dx: np.ndarray) -> np.ndarray:
+    """prod over n != m of dx_n (..., p) for every m: prefix times suffix products (no division,
+    so exact zeros at the nodes stay exact)."""
+    ones = np.ones(dx.shape[:-1] + (1,))
+    before = np.cumprod(np.concatenate([ones, dx[..., :-1]], axis=-1), axis=-1)
+    after = np.cumprod(np.concatenate([ones, dx[..., :0:-1]], axis=-1), axis=-1)[..., ::-1]
+    return before * after
+
+
+def _denominators(xn: np.ndarray) -> np.ndarray:
+    """prod over n != m of (x_m - x_n) (..., p) of the stencils xn (..., p)."""
     p = xn.shape[-1]
     off = ~np.eye(p, dtype=bool)
-    dx = np.asarray(x)[..., None] - xn                              # (..., p)
-    num = np.where(off, dx[..., None, :], 1.0).prod(axis=-1)       # prod over n != m of (x - x_n)
-    den = np.where(off, xn[..., :, None] - xn[..., None, :], 1.0).prod(axis=-1)
-    return num / den
+    return np.where(off, xn[..., :, None] - xn[..., None, :], 1.0).prod(axis=-1)
 
 
 def leave_one_out_errors(x: np.ndarray, *values: np.ndarray):
@@ -334,9 +350,13 @@ class FrequencyGrids:
         self.stations = []
         self._bands = []                      # (station index, band) in core-call order
         first = {}
+        same = identical_sections(self.sections)
         for i, sec in enumerate(self.sections):
             if sec is None:
                 self.stations.append(None)
+                continue
+            if same[i] != i:                  # the same section as an earlier station: its grid
+                self.stations.append(self.stations[same[i]])
                 continue
             beam = sec.reference_breadth      # a submerged-only section: its overall breadth
             girth = max(polyline_length(c) for c in sec.contours)
@@ -428,10 +448,14 @@ class FrequencyGrids:
         x_eval = np.log(cond.omega_eval**2)
         # the distinct waves are real waves (k, mu'), mu' with the same sin mu: the forces at them
         # are those of the case's own waves (module doc)
-        for bands in self.stations:
+        for s, bands in enumerate(self.stations):
             if bands is None:
                 continue
-            s = bands[0].index
+            first = bands[0].index
+            if first != s:                    # an identical section's grid: its values
+                for name in out:
+                    out[name][:, :, :, s] = out[name][:, :, :, first]
+                continue
             a, b, G = self._station_at(bands, x_eval, wave, waves)
             out["added_mass"][..., s, :, :] = np.swapaxes(a, -1, -2)
             out["radiation_damping"][..., s, :, :] = np.swapaxes(b, -1, -2)

@@ -47,6 +47,7 @@ from typing import Callable, Sequence
 import numpy as np
 import xarray as xr
 
+from striptheory.geometry.section import identical_sections
 from striptheory.hydro import crossflow, strip
 from striptheory.progress import staged
 from striptheory.errors import InputError, NumericalError
@@ -459,8 +460,11 @@ def _pressure_integrals(contours, k, mu):
                               return_inverse=True)
     q = np.zeros((keys.shape[0], len(contours)))
     qz = np.zeros(q.shape)
+    same = identical_sections(contours)
     for s, station_contours in enumerate(contours):
-        if station_contours:
+        if same[s] >= 0 and same[s] != s:
+            q[:, s], qz[:, s] = q[:, same[s]], qz[:, same[s]]
+        elif station_contours:
             q[:, s], qz[:, s] = strip.section_pressure_integrals(station_contours, keys[:, 0], np.arcsin(keys[:, 1]))
     shape = K.shape + (len(contours),)
     return q[inverse.ravel()].reshape(shape), qz[inverse.ravel()].reshape(shape)

@@ -13,14 +13,13 @@ import numpy as np
 import xarray as xr
 
 from striptheory import _core
-from striptheory.errors import InputError
+from striptheory.errors import InputError, check_positive
 from striptheory.geometry.curves import polyline_length
-from striptheory.geometry.section import Section
+from striptheory.geometry.section import Section, identical_sections
 from striptheory.hydro.section import (
     DEFAULT_BODY_PANELS,
     DOFS,
     _attrs,
-    _check_positive,
     _frequencies,
     _panels_arg,
     _waves,
@@ -83,6 +82,12 @@ def _store_station(r: dict, part: dict, station: int, idx: np.ndarray) -> None:
             r[name][station, idx] = value
 
 
+def _copy_station(r: dict, source: int, station: int) -> None:
+    """The results of station ``source`` as those of ``station`` (an identical section)."""
+    for name in ("waterline_y", "waterline_valid", "body_panels", *_PER_FREQUENCY):
+        r[name][station] = r[name][source]
+
+
 def solve_sections(sections: Sequence[Section | None], omega_e, *, wave_number=None, heading=None,
                    rho: float = 1025.0, g: float = 9.81, panels: int | None = None,
                    progress: Callable[[int, int], None] | None = None, remove_irregular: bool = True,
@@ -99,7 +104,7 @@ def solve_sections(sections: Sequence[Section | None], omega_e, *, wave_number=N
     panels: body panels on the port side; None (default) chooses them per frequency: the
     validated default, doubled for short radiated waves (``automatic_panels``); the count used is
     the variable ``body_panels`` (station, omega_e), which also shows where the core's energy check
-    refined further.
+    refined further. Identical sections (geometry.section.identical_sections) are solved once.
 
     Returns an xarray.Dataset with dims station, omega_e, radiating_dof, influenced_dof,
     waterline_point, wave, side:
@@ -120,8 +125,8 @@ def solve_sections(sections: Sequence[Section | None], omega_e, *, wave_number=N
         if s is not None and not isinstance(s, Section):
             raise InputError(f"station {i}: expected a Section or None (zero breadth), got {type(s).__name__}")
     w = _frequencies(omega_e)
-    rho = _check_positive("rho", rho)
-    g = _check_positive("g", g)
+    rho = check_positive("rho", rho)
+    g = check_positive("g", g)
     panels = _panels_arg(panels)
     if wave_number is None and heading is None:
         k = np.zeros((w.size, 0))
@@ -142,8 +147,12 @@ def solve_sections(sections: Sequence[Section | None], omega_e, *, wave_number=N
     girth = max([half_girth(s) for s in secs if s is not None], default=0.0)
     bands_all = np.full(w.size, panels) if panels is not None else automatic_panels(w, girth, g)
     r = None
+    same = identical_sections(secs)
     for i, s in enumerate(secs):
         if s is None:
+            continue
+        if same[i] != i:                  # the same section as an earlier station: its results
+            _copy_station(r, same[i], i)
             continue
         bands = bands_all
         for n in np.unique(bands):
@@ -237,7 +246,8 @@ def limiting_added_mass(stations, x, weights, *, rho: float, g: float, omega_low
     entries coupling surge, heave and pitch are NaN; sway, roll and yaw have finite limits."""
     from striptheory.hydro import strip
 
-    wet = [i for i, s in enumerate(stations) if s.contours]
+    same = identical_sections([s.contours for s in stations])
+    wet = [i for i, s in enumerate(stations) if same[i] == i]
     contours = [list(stations[i].contours) for i in wet]
     counts = [panels] * len(wet) if panels is not None else None
     results = _core.solve_radiation_grids(contours, [np.array([omega_low])] * len(wet), rho, g, counts, True, True,
@@ -247,6 +257,8 @@ def limiting_added_mass(stations, x, weights, *, rho: float, g: float, omega_low
     for i, r in zip(wet, results):
         inf[i] = np.asarray(r["added_mass_inf"]).T           # [influenced, radiating]
         low[i] = np.asarray(r["added_mass"])[0].T
+    for i in np.flatnonzero(same >= 0):                      # identical sections: the same limits
+        inf[i], low[i] = inf[same[i]], low[same[i]]
     zeros = np.zeros_like(inf)
     A_inf, _ = strip.radiation_coefficients(x, inf, zeros, 1.0, 0.0, weights=weights)
     A_low, _ = strip.radiation_coefficients(x, low, zeros, omega_low, 0.0, weights=weights)
