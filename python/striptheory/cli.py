@@ -514,22 +514,6 @@ def simulate_command(args) -> int:
     return 0
 
 
-SUBCOMMANDS = {"run": _add_run, "batch": _add_batch, "summary": _add_summary, "plot": _add_plot,
-               "export": _add_export, "study": _add_study, "operability": _add_operability,
-               "simulate": _add_simulate}
-
-
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="striptheory",
-        description="Strip-theory seakeeping: sections, motions, fins and statistics of ships in waves.",
-    )
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for add in SUBCOMMANDS.values():
-        add(sub)
-    return parser
-
-
 def _period_text(period: float) -> str:
     # No undamped natural period exists where the restoring is not positive (e.g. GMt <= 0 in roll).
     return f"{period:.2f}" if np.isfinite(period) else "none (restoring not positive)"

@@ -4,6 +4,8 @@ Bad user input raises a subclass of ``ValueError`` (so ``except ValueError`` kee
 numerical trouble that is not the user's fault raises ``NumericalError``.
 """
 
+import math
+
 
 class StripTheoryError(Exception):
     """Base class of every error raised by striptheory."""
@@ -19,3 +21,15 @@ class GeometryError(InputError):
 
 class NumericalError(StripTheoryError, RuntimeError):
     """A solve that did not produce a finite answer for valid input."""
+
+
+def check_positive(name: str, value, unit: str = "") -> float:
+    """``value`` as a float if it is finite and > 0, else an InputError naming ``name``, the value
+    and what was expected (``unit``: the expected unit, e.g. "m", for the message)."""
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} = {value!r}: expected a number > 0{' ' + unit if unit else ''}") from None
+    if not (math.isfinite(v) and v > 0.0):
+        raise InputError(f"{name} = {value!r}: expected a finite number > 0{' ' + unit if unit else ''}")
+    return v

@@ -5,6 +5,7 @@ waterline height.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -14,6 +15,16 @@ REL_TOL = 1e-9
 DEFAULT_POINTS_PER_CONTOUR = 48
 # Vertices whose polyline turns by more than this keep their place when a dense contour is thinned.
 CORNER_ANGLE_RAD = math.radians(20.0)
+
+
+@functools.lru_cache(maxsize=32)
+def gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Nodes and weights of the n-point Gauss-Legendre rule on [-1, 1] (read-only arrays, kept:
+    numpy computes them from an eigenvalue problem on every call)."""
+    nodes, weights = np.polynomial.legendre.leggauss(n)
+    nodes.setflags(write=False)
+    weights.setflags(write=False)
+    return nodes, weights
 
 
 def polygon_area_centroid(closed: np.ndarray) -> tuple[float, float, float]:

@@ -30,14 +30,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from striptheory.errors import InputError
+from striptheory.errors import InputError, check_positive
 
-
-def _positive(name, value):
-    value = float(value)
-    if not (np.isfinite(value) and value > 0):
-        raise InputError(f"{name} = {value!r}; expected a positive length in m")
-    return value
 
 
 def pod_radius(x, *, pod_length, pod_diameter, nose_length, tail_length):
@@ -87,14 +81,14 @@ def swath_stations(*, pod_length, pod_diameter, nose_length, tail_length, strut_
                    strut_thickness, strut_fullness, separation, depth, n_strut_stations=41,
                    n_end_stations=6, n_arc=48, n_side=8):
     """Station positions and contours of ``swath_hull`` (module doc)."""
-    L = _positive("pod_length", pod_length)
-    D = _positive("pod_diameter", pod_diameter)
-    nose, tail = _positive("nose_length", nose_length), _positive("tail_length", tail_length)
-    Ls = _positive("strut_length", strut_length)
-    t = _positive("strut_thickness", strut_thickness)
-    p = _positive("strut_fullness", strut_fullness)
-    s = _positive("separation", separation)
-    H = _positive("depth", depth)
+    L = check_positive("pod_length", pod_length, "m")
+    D = check_positive("pod_diameter", pod_diameter, "m")
+    nose, tail = check_positive("nose_length", nose_length, "m"), check_positive("tail_length", tail_length, "m")
+    Ls = check_positive("strut_length", strut_length, "m")
+    t = check_positive("strut_thickness", strut_thickness, "m")
+    p = check_positive("strut_fullness", strut_fullness)
+    s = check_positive("separation", separation, "m")
+    H = check_positive("depth", depth, "m")
     xa = float(strut_aft)
     if nose + tail > L:
         raise InputError(f"nose_length + tail_length = {nose + tail:g} m exceeds pod_length {L:g} m")
@@ -143,11 +137,11 @@ def catamaran_hull(*, length, demihull_beam, draught, depth, separation, n_stati
     """A catamaran ``Hull`` of two Wigley-type demihulls (module doc)."""
     from striptheory.geometry.hull import Hull
 
-    L = _positive("length", length)
-    B = _positive("demihull_beam", demihull_beam)
-    T = _positive("draught", draught)
-    H = _positive("depth", depth)
-    s = _positive("separation", separation)
+    L = check_positive("length", length, "m")
+    B = check_positive("demihull_beam", demihull_beam, "m")
+    T = check_positive("draught", draught, "m")
+    H = check_positive("depth", depth, "m")
+    s = check_positive("separation", separation, "m")
     if H <= T:
         raise InputError(f"depth {H:g} m must be above the draught {T:g} m")
     if B >= s:

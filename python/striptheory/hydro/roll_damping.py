@@ -29,7 +29,8 @@ from typing import Callable
 
 import numpy as np
 
-from striptheory.errors import GeometryError, InputError, NumericalError
+from striptheory.errors import GeometryError, InputError, NumericalError, check_positive
+from striptheory.geometry.curves import gauss_legendre
 
 __all__ = [
     "RollDamping",
@@ -141,7 +142,7 @@ def lewis_girth(beam, draught, area):
     h0 = safe_b / (2.0 * safe_d)
     a1, a3 = lewis_coefficients(h0, np.where(wet, area, 1.0) / (safe_b * safe_d))
     scale = safe_b / (2.0 * (1.0 + a1 + a3))
-    nodes, weights = np.polynomial.legendre.leggauss(_GIRTH_POINTS)
+    nodes, weights = gauss_legendre(_GIRTH_POINTS)
     t = (nodes + 1.0) * np.pi / 4.0  # [-1, 1] -> [0, pi/2]
     w = weights * np.pi / 4.0
     a1_, a3_ = a1[..., None], a3[..., None]
@@ -219,12 +220,6 @@ def _read_stations(stations) -> _SectionTable:
     lewis_area = np.minimum(area, 0.999 * beam * draught)
     return _SectionTable(x=x, beam=beam, draught=draught, area=lewis_area, wet=wet, volume=float(np.trapezoid(area, x)))
 
-
-def _positive(name, value):
-    value = float(value)
-    if not np.isfinite(value) or value <= 0:
-        raise InputError(f"{name} = {value}, expected a finite number > 0")
-    return value
 
 
 # ----------------------------------------------------------------------------------- components
@@ -374,7 +369,7 @@ def _read_bilge_keels(bilge_keels):
         if breadth is None or "x_start" not in keel or "x_end" not in keel:
             raise InputError(f"bilge_keels[{index}]: expected keys 'breadth' (or 'height'), "
                              f"'x_start', 'x_end' (m), got {sorted(keel)}")
-        breadth = _positive(f"bilge_keels[{index}].breadth", breadth)
+        breadth = check_positive(f"bilge_keels[{index}].breadth", breadth)
         x_start, x_end = float(keel["x_start"]), float(keel["x_end"])
         if not (np.isfinite(x_start) and np.isfinite(x_end) and x_end > x_start):
             raise InputError(f"bilge_keels[{index}]: x_start = {x_start}, x_end = {x_end} m, "
@@ -446,12 +441,12 @@ def ikeda_roll_damping(stations, *, length, beam, draught, block_coefficient, kg
     RollDamping with arrays of the broadcast shape of (omega, speed, roll_amplitude), N m s.
     """
     table = _read_stations(stations)
-    length = _positive("length", length)
-    beam = _positive("beam", beam)
-    draught = _positive("draught", draught)
-    block_coefficient = _positive("block_coefficient", block_coefficient)
-    rho = _positive("rho", rho)
-    nu = _positive("kinematic_viscosity", kinematic_viscosity)
+    length = check_positive("length", length)
+    beam = check_positive("beam", beam)
+    draught = check_positive("draught", draught)
+    block_coefficient = check_positive("block_coefficient", block_coefficient)
+    rho = check_positive("rho", rho)
+    nu = check_positive("kinematic_viscosity", kinematic_viscosity)
     kg = float(kg)
     if not np.isfinite(kg) or kg < 0:
         raise InputError(f"kg = {kg} m, expected the height of G above the base line (>= 0)")
@@ -470,13 +465,13 @@ def ikeda_roll_damping(stations, *, length, beam, draught, block_coefficient, kg
     og = draught - kg  # depth of G below the waterline, positive downward
     if wetted_surface is None:
         wetted_surface = float(np.trapezoid(lewis_girth(table.beam, table.draught, table.area), table.x))
-    wetted_surface = _positive("wetted_surface", wetted_surface)
+    wetted_surface = check_positive("wetted_surface", wetted_surface)
     if midship_coefficient is None:
         middle = table.wet & (np.abs(table.x - table.x.min() - 0.5 * length) <= 0.1 * length)
         if not np.any(middle):
             middle = table.wet
         midship_coefficient = float(np.max(table.area[middle] / (table.beam[middle] * table.draught[middle])))
-    midship_coefficient = _positive("midship_coefficient", midship_coefficient)
+    midship_coefficient = check_positive("midship_coefficient", midship_coefficient)
 
     friction = _friction(length=length, block_coefficient=block_coefficient, og=og,
                          wetted_surface=wetted_surface, omega=omega, speed=speed,

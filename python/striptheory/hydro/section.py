@@ -19,7 +19,7 @@ import numpy as np
 import xarray as xr
 
 from striptheory import _core
-from striptheory.errors import InputError
+from striptheory.errors import InputError, check_positive
 from striptheory.geometry.section import Section
 
 __all__ = ["DOFS", "DEFAULT_BODY_PANELS", "radiation", "diffraction"]
@@ -38,12 +38,6 @@ def _frequencies(omega) -> np.ndarray:
         raise InputError(f"omega[{i}] = {w[i]}: expected finite frequencies > 0 rad/s")
     return np.ascontiguousarray(w)
 
-
-def _check_positive(name: str, v: float) -> float:
-    v = float(v)
-    if not (np.isfinite(v) and v > 0):
-        raise InputError(f"{name} = {v}: expected a finite number > 0")
-    return v
 
 
 def _panels_arg(panels):
@@ -93,8 +87,8 @@ def radiation(section: Section, omega, rho: float = 1025.0, g: float = 9.81, *, 
     only; `remove_irregular=False` drops the irregular-frequency lid.
     """
     w = _frequencies(omega)
-    rho = _check_positive("rho", rho)
-    g = _check_positive("g", g)
+    rho = check_positive("rho", rho)
+    g = check_positive("g", g)
     panels = _panels_arg(panels)
     empty = np.zeros((w.size, 0))
     r = _solve(section, w, empty, empty, rho, g, panels, remove_irregular, richardson)
@@ -177,8 +171,8 @@ def diffraction(section: Section, omega, wave_number, heading, rho: float = 1025
     diffraction_potential and diffracted_elevation (-(i omega/g) phi_D) at the waterline points.
     """
     w = _frequencies(omega)
-    rho = _check_positive("rho", rho)
-    g = _check_positive("g", g)
+    rho = check_positive("rho", rho)
+    g = check_positive("g", g)
     panels = _panels_arg(panels)
     k, h = _waves(w, wave_number, heading)
     r = _solve(section, w, k, np.radians(h), rho, g, panels, remove_irregular, richardson)

@@ -38,6 +38,7 @@ from __future__ import annotations
 import numpy as np
 
 from striptheory.errors import InputError
+from striptheory.geometry.curves import gauss_legendre
 
 #: the 2-D dofs of a section, in the core's order
 SECTION_DOFS = ("sway", "heave", "roll")
@@ -314,7 +315,7 @@ def section_pressure_integrals(contours, wave_number, heading_rad, *, nodes=None
         closed = np.vstack([c, c[:1]])
         p0, p1 = closed[:-1], closed[1:]
         n = nodes or (4 if k_max * np.hypot(*(p1 - p0).T).max() < 0.1 else 8)
-        t, wq = np.polynomial.legendre.leggauss(n)
+        t, wq = gauss_legendre(n)
         t, wq = 0.5 * (t + 1.0), 0.5 * wq
         signed_area = 0.5 * np.sum(p0[:, 0] * p1[:, 1] - p1[:, 0] * p0[:, 1])
         y = p0[:, None, 0] + t[None, :] * (p1[:, None, 0] - p0[:, None, 0])  # (edge, node)

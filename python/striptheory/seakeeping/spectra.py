@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from striptheory.errors import InputError
+from striptheory.errors import InputError, check_positive
 
 G_DEFAULT = 9.81  # m/s^2, the package's default gravity
 KNOT = 1852.0 / 3600.0  # m/s per knot
@@ -75,12 +75,6 @@ BEAUFORT_WMO_KNOTS = {
 BEAUFORT_VUGTS1966_KNOTS = {5: 19.0, 6: 25.0, 7: 30.0, 8: 37.0}
 
 
-def _positive(name: str, value: float) -> float:
-    value = float(value)
-    if not math.isfinite(value) or value <= 0.0:
-        raise InputError(f"{name} = {value!r}: expected a finite positive number")
-    return value
-
 
 def _omega_array(omega) -> np.ndarray:
     omega = np.asarray(omega, dtype=float)
@@ -96,7 +90,7 @@ def default_frequency_grid(tp: float, n: int = 4000) -> np.ndarray:
     From omega_p/20 to 60 omega_p: the omega^-5 tail beyond it holds less than 1e-8 of m0 and
     less than 1e-4 of m2.
     """
-    omega_p = 2.0 * math.pi / _positive("tp", tp)
+    omega_p = 2.0 * math.pi / check_positive("tp", tp)
     return np.geomspace(omega_p / 20.0, 60.0 * omega_p, n)
 
 
@@ -178,9 +172,9 @@ class Bretschneider(Spectrum):
             raise InputError(
                 f"Bretschneider: got periods {[n for n, _ in given]}: expected exactly one of tp, t1, tz")
         name, value = given[0]
-        value = _positive(name, value)
+        value = check_positive(name, value)
         ratio = {"tp": 1.0, "t1": T1_OVER_TP, "tz": TZ_OVER_TP}[name]
-        self.hs = _positive("hs", hs)
+        self.hs = check_positive("hs", hs)
         self.tp = value / ratio
         wp4 = self.omega_p**4
         self._a = 5.0 / 16.0 * self.hs**2 * wp4  # m^2 s^-4
@@ -215,11 +209,11 @@ class PiersonMoskowitz(Bretschneider):
                  g: float = G_DEFAULT):
         if (hs is None) == (wind_speed is None):
             raise InputError("PiersonMoskowitz: expected exactly one of hs (m) or wind_speed (m/s at 19.5 m)")
-        g = _positive("g", g)
+        g = check_positive("g", g)
         hs_per_u2g = 2.0 * math.sqrt(PM_ALPHA / PM_BETA)
         if wind_speed is None:
-            wind_speed = math.sqrt(_positive("hs", hs) * g / hs_per_u2g)
-        self.wind_speed = _positive("wind_speed", wind_speed)
+            wind_speed = math.sqrt(check_positive("hs", hs) * g / hs_per_u2g)
+        self.wind_speed = check_positive("wind_speed", wind_speed)
         omega_p = (0.8 * PM_BETA) ** 0.25 * g / self.wind_speed
         super().__init__(hs_per_u2g * self.wind_speed**2 / g, 2.0 * math.pi / omega_p)
 
@@ -233,11 +227,11 @@ class Jonswap(Spectrum):
 
     def __init__(self, hs: float, tp: float, gamma: float = 3.3, sigma_a: float = 0.07,
                  sigma_b: float = 0.09):
-        self.hs = _positive("hs", hs)
-        self.tp = _positive("tp", tp)
-        self.gamma = _positive("gamma", gamma)
-        self.sigma_a = _positive("sigma_a", sigma_a)
-        self.sigma_b = _positive("sigma_b", sigma_b)
+        self.hs = check_positive("hs", hs)
+        self.tp = check_positive("tp", tp)
+        self.gamma = check_positive("gamma", gamma)
+        self.sigma_a = check_positive("sigma_a", sigma_a)
+        self.sigma_b = check_positive("sigma_b", sigma_b)
         self._base = Bretschneider(self.hs, self.tp)
         self._scale = 1.0
         # m0 = hs^2/16 (exact, base) + int S_base (gamma^r - 1): the correction lives within a few
@@ -272,9 +266,9 @@ class Neumann(Spectrum):
 
     def __init__(self, wind_speed: float, *, g: float = G_DEFAULT,
                  constant: float = NEUMANN_VARIANCE_CONSTANT):
-        self.wind_speed = _positive("wind_speed", wind_speed)
-        self.g = _positive("g", g)
-        self.constant = _positive("constant", constant)
+        self.wind_speed = check_positive("wind_speed", wind_speed)
+        self.g = check_positive("g", g)
+        self.constant = check_positive("constant", constant)
         self._a = 2.0 * self.g**2 / self.wind_speed**2  # s^-2
         m0 = self.constant * (3.0 * math.sqrt(math.pi) / 8.0) * self._a**-2.5
         self.hs = 4.0 * math.sqrt(m0)
@@ -354,7 +348,7 @@ def _relative_angle_rad(wave_direction_deg, mean_direction_deg) -> np.ndarray:
 def spreading_density(wave_direction, mean_direction: float, n: float) -> np.ndarray:
     """cos^n spreading density D (1/rad) at wave_direction (degrees) about mean_direction (degrees):
     D = C_n cos^n(theta - theta_0) for |theta - theta_0| <= 90 deg, else 0; int D d theta = 1."""
-    n = _positive("spreading exponent n", n)
+    n = check_positive("spreading exponent n", n)
     if math.isinf(n):
         raise InputError("spreading_density: n = inf has no density; use spreading_weights")
     theta = _relative_angle_rad(wave_direction, mean_direction)

@@ -15,6 +15,7 @@ import xarray as xr
 
 from striptheory import _core
 from striptheory.errors import InputError
+from striptheory.geometry.curves import gauss_legendre
 from striptheory.seakeeping.spectra import G_DEFAULT
 
 
@@ -65,7 +66,7 @@ def _exp_e1_plus_log(u):
 
 
 def _gauss_legendre_composite(a, b, intervals, order=8):
-    nodes, weights = np.polynomial.legendre.leggauss(order)
+    nodes, weights = gauss_legendre(order)
     edges = np.linspace(a, b, intervals + 1)
     half = 0.5 * np.diff(edges)[:, None]
     mid = 0.5 * (edges[1:] + edges[:-1])[:, None]
