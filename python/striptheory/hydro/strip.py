@@ -321,16 +321,21 @@ def section_pressure_integrals(contours, wave_number, heading_rad, *, nodes=None
         y = p0[:, None, 0] + t[None, :] * (p1[:, None, 0] - p0[:, None, 0])  # (edge, node)
         z = p0[:, None, 1] + t[None, :] * (p1[:, None, 1] - p0[:, None, 1])
         dz = (p1[:, 1] - p0[:, 1])[:, None] * wq[None, :]
-        ks = (k * s)[..., None, None]
-        small = np.abs(ks * y) < 1e-8
+        y, z, dz = y.ravel(), z.ravel(), dz.ravel()                          # the quadrature nodes
+        ks = np.broadcast_to(k * s, total.shape).reshape(-1, 1)              # (waves, 1)
+        arg = ks * y
+        small = np.abs(arg) < 1e-8
         with np.errstate(invalid="ignore", divide="ignore"):
-            G = np.where(small, y, np.sin(ks * y) / np.where(small, 1.0, ks))
-        # e^{kz} once per distinct wave number (the headings share it)
-        k_unique, k_index = np.unique(k, return_inverse=True)
-        G = G * (np.exp(k_unique[:, None, None] * z) * dz)[k_index.reshape(k.shape)]
+            G = np.sin(arg, out=arg)
+            G /= np.where(ks == 0.0, 1.0, ks)
+        G[small] = np.broadcast_to(y, G.shape)[small]                        # sin(x)/x -> 1
+        # e^{kz} dz once per distinct wave number (the headings share it)
+        k_unique, k_index = np.unique(np.broadcast_to(k, total.shape).ravel(), return_inverse=True)
+        W = (np.exp(k_unique[:, None] * z) * dz)[k_index]                   # (waves, nodes)
+        G *= W
         orientation = 2.0 * np.sign(signed_area)
-        total = total + orientation * np.sum(G, axis=(-2, -1))
-        total_z = total_z + orientation * np.sum(G * z, axis=(-2, -1))
+        total = total + orientation * G.sum(axis=-1).reshape(total.shape)
+        total_z = total_z + orientation * (G @ z).reshape(total.shape)
     return total, total_z
 
 
