@@ -470,3 +470,25 @@ def test_a_bilge_keel_outside_the_hull_or_with_inconsistent_length_is_an_input_e
     with pytest.raises(InputError, match="length"):
         ikeda_roll_damping(prismatic_hull(10.0, 2.0, 1.0, 0.9),
                            bilge_keels=[dict(breadth=0.1, x_start=2.0, x_end=6.0, length=3.0)], **common)
+
+
+def test_bracketed_equivalent_damping_is_each_combinations_own_root_and_refuses_a_rising_damping():
+    # One roll dof per combination: eta = F / (C - w^2 M + i w b); the equivalent damping b solves
+    # b = b0 + kappa |eta(b)| (damping growing with the amplitude), found independently by brentq.
+    from scipy.optimize import brentq
+
+    from striptheory.hydro.motions import _bracketed_roll_damping
+
+    w = np.linspace(0.3, 1.2, 25)
+    C, M, F, b0, kappa = 4.0e7, 5.0e7, 2.0e6, 1.0e6, 3.0e8
+    eta_of = lambda b: (F / (C - w**2 * M + 1j * w * b))[..., None] * np.eye(6)[3]  # noqa: E731
+    damping_at = lambda eta: b0 + kappa * np.abs(eta[..., 3])  # noqa: E731
+    base = np.full(w.shape, b0)
+    b, eta = _bracketed_roll_damping(base, damping_at(eta_of(base)), eta_of, damping_at, 40)
+    for i, wi in enumerate(w):
+        root = brentq(lambda x: b0 + kappa * abs(F / (C - wi**2 * M + 1j * wi * x)) - x, b0, 1e12, xtol=1e-6, rtol=1e-14)
+        assert b[i] == pytest.approx(root, rel=1e-8)
+    assert np.allclose(eta, eta_of(b), rtol=0, atol=1e-15)
+    # a damping that rises as the roll falls has no bracket: the relaxed iteration must answer
+    rising = lambda eta: b0 + 1e3 / np.abs(eta[..., 3])  # noqa: E731
+    assert _bracketed_roll_damping(base, rising(eta_of(base)), eta_of, rising, 40) is None

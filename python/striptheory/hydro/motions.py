@@ -41,6 +41,7 @@ has rotations in rad/m.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
@@ -238,6 +239,21 @@ def extra_terms(impedance_terms, excitation_terms, cond: Conditions):
             np.where(neg[..., None], np.conj(F_extra), F_extra))
 
 
+def _one_blas_thread(solve):
+    """``solve`` with BLAS on one thread: its products are small (a station's grid nodes by the
+    case's waves, batches of 6 x 6 systems), where OpenBLAS's threads cost far more than they give
+    (a 40 x 96 by 96 x 420 complex product: 0.35 ms on one thread, 16 ms on two of a busy 2-core
+    machine); the parallelism is the core's (rayon) and the batch's (one process per core)."""
+    @functools.wraps(solve)
+    def one_thread(*args, **kwargs):
+        from threadpoolctl import threadpool_limits
+
+        with threadpool_limits(limits=1, user_api="blas"):
+            return solve(*args, **kwargs)
+    return one_thread
+
+
+@_one_blas_thread
 def solve_motions(
     x,
     section_solver: Callable,
@@ -595,8 +611,19 @@ def _solve_with_roll_damping(Z, F, w_e, U, M, A, C, options, omega):
 
     b44 = base
     eta = solve(b44)
+    iterations = int(options.get("iterations", 40))
+    if nonlinear and spectrum is None:
+        def damping_at(eta):
+            roll_amplitude = np.abs(eta[..., 3]) * wave_amplitude
+            if method == "quadratic":
+                return base + 8.0 / (3.0 * np.pi) * w_e * roll_amplitude * B2
+            return base + np.asarray(func(omega_e=w_e, speed=U, roll_amplitude=roll_amplitude), dtype=float)
+
+        found = _bracketed_roll_damping(base, damping_at(eta), solve, damping_at, iterations)
+        if found is not None:
+            return found
     if nonlinear:
-        for _ in range(int(options.get("iterations", 40))):
+        for _ in range(iterations):
             if spectrum is None:
                 roll_amplitude = np.abs(eta[..., 3]) * wave_amplitude
                 roll_velocity_term = 8.0 / (3.0 * np.pi) * w_e * roll_amplitude
@@ -616,6 +643,39 @@ def _solve_with_roll_damping(Z, F, w_e, U, M, A, C, options, omega):
             if converged:
                 break
     return b44, eta
+
+
+def _bracketed_roll_damping(base, first, solve, damping_at, iterations):
+    """(b44, eta) of the equivalent-linear roll damping in regular waves, each combination's own
+    root of r(b) = B_eq(|eta4(b)|) - b, or None where the root is not bracketed.
+
+    More damping, less roll, less amplitude-dependent damping: r decreases in b, r(base) >= 0 and
+    r(B_eq(base)) <= 0, so the root lies in [base, B_eq(base)] and the Illinois variant of regula
+    falsi keeps it bracketed while converging superlinearly (about 6 solves where the relaxed
+    fixed point needs about 27 for the same 1e-8). If a combination's damping does not fall with
+    its roll (r(B_eq(base)) > 0), the caller's relaxed iteration answers instead."""
+    lo, r_lo = base.copy(), first - base
+    hi = first.copy()
+    eta = solve(hi)
+    r_hi = damping_at(eta) - hi
+    if np.any(r_lo < 0.0) or np.any(r_hi > 1e-12 * np.abs(hi)):
+        return None
+    b, r_b = hi, r_hi
+    side = np.zeros(base.shape, dtype=int)     # which end stayed last (Illinois halves its residual)
+    for _ in range(iterations):
+        if np.all(np.abs(r_b) <= 1e-8 * np.abs(b)):
+            return b, eta
+        span = r_lo - r_hi
+        b = np.where(span > 0.0, hi + r_hi * (hi - lo) / np.where(span > 0.0, span, 1.0), 0.5 * (lo + hi))
+        eta = solve(b)
+        r_b = damping_at(eta) - b
+        right = r_b < 0.0                      # the root lies left of b: b is the new hi
+        r_lo = np.where(right & (side == 1), 0.5 * r_lo, r_lo)
+        r_hi = np.where(~right & (side == -1), 0.5 * r_hi, r_hi)
+        hi, r_hi = np.where(right, b, hi), np.where(right, r_b, r_hi)
+        lo, r_lo = np.where(right, lo, b), np.where(right, r_lo, r_b)
+        side = np.where(right, 1, -1)
+    return (b, eta) if np.all(np.abs(r_b) <= 1e-8 * np.abs(b)) else None
 
 
 def natural_periods(w_e, A, M, C, iterations=60):
