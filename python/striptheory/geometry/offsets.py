@@ -75,8 +75,10 @@ def stations_from_offsets(x, z, half_breadths, *, interpolation: str = "pchip", 
         keel = first - 1 if first > 0 else 0
         zs, ys = z[keel:], row[keel:]
         if interpolation == "pchip" and len(zs) > 2:
-            fine = np.concatenate([np.linspace(zs[k], zs[k + 1], points_per_interval + 1)[:-1]
-                                   for k in range(len(zs) - 1)] + [[zs[-1]]])
+            # points_per_interval equal steps in every interval, as np.linspace(zs[k], zs[k + 1],
+            # points_per_interval + 1)[:-1] places them, then the top
+            step = (np.diff(zs) / points_per_interval)[:, None]
+            fine = np.append((np.arange(points_per_interval) * step + zs[:-1, None]).ravel(), zs[-1])
             yf = np.maximum(pchip(zs, ys, fine), 0.0)
         else:
             fine, yf = zs, ys
