@@ -13,6 +13,7 @@ pub mod batch;
 pub mod error;
 pub mod geometry;
 pub mod green;
+mod lu;
 pub mod solver;
 pub mod special;
 pub mod thin_ship;

@@ -26,6 +26,7 @@
 use crate::error::CoreError;
 use crate::geometry::{ContourKind, PanelOptions, Panels, SectionGeometry, DEFAULT_BODY_PANELS};
 use crate::green::{rankine_gradient, rankine_potential, NodeValues};
+use crate::lu::solve_dense;
 use crate::special::{kernel_table, wave_kernel_impl, wave_kernel_pair_impl};
 use faer::linalg::solvers::Solve;
 use faer::Mat;
@@ -510,8 +511,8 @@ impl CloseFit {
                 rhs_a[(i, 2 + w)] = -(a - b) * 0.5;
             }
         }
-        let xs = asm.sym.partial_piv_lu().solve(&rhs_s);
-        let xa = asm.anti.partial_piv_lu().solve(&rhs_a);
+        let xs = solve_dense(&asm.sym, &rhs_s);
+        let xa = solve_dense(&asm.anti, &rhs_a);
         for x in [&xs, &xa] {
             for j in 0..x.ncols() {
                 for i in 0..m {
@@ -655,8 +656,8 @@ impl CloseFit {
         let m = asm.sym.nrows();
         let rs = Mat::<C64>::from_fn(m, n_rhs_sym, |i, j| C64::new(1.0 + i as f64, j as f64));
         let ra = Mat::<C64>::from_fn(m, n_rhs_anti, |i, j| C64::new(1.0 - i as f64, j as f64));
-        let xs = asm.sym.partial_piv_lu().solve(&rs);
-        let xa = asm.anti.partial_piv_lu().solve(&ra);
+        let xs = solve_dense(&asm.sym, &rs);
+        let xa = solve_dense(&asm.anti, &ra);
         xs[(0, 0)] + xa[(0, 0)]
     }
 }
