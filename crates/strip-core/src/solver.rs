@@ -27,7 +27,7 @@ use crate::error::CoreError;
 use crate::geometry::{ContourKind, PanelOptions, Panels, SectionGeometry, DEFAULT_BODY_PANELS};
 use crate::green::{rankine_gradient, rankine_potential, NodeValues};
 use crate::lu::solve_dense;
-use crate::special::{kernel_table, wave_kernel_impl, wave_kernel_pair_impl};
+use crate::special::{kernel_table, minus_log_and_column, wave_kernel_impl, wave_kernel_known_impl, wave_kernel_pair_impl, wave_kernel_pair_known_impl};
 use faer::linalg::solvers::Solve;
 use faer::Mat;
 use num_complex::Complex64 as C64;
@@ -177,7 +177,24 @@ pub struct CloseFit {
     r_pot_m: Vec<f64>,
     r_nor_d: Vec<f64>,
     r_nor_m: Vec<f64>,
+    /// Per (field point, node), row-major: the frequency-independent parts of the wave kernel
+    /// (see `PairLog`); empty above `PAIR_LOG_MAX_NODES` nodes (then computed per frequency).
+    logs: Vec<PairLog>,
 }
+
+/// ln(-Z') and the kernel table column of the direct and the mirror Z of a (field point,
+/// node) pair (Z' = Re Z + i |Im Z|, `special::minus_log_and_column`): ln(-nu Z') = ln nu +
+/// ln(-Z'), so per frequency the kernel needs only ln nu.
+#[derive(Debug, Clone, Copy)]
+struct PairLog {
+    d: C64,
+    m: C64,
+    iq: [u8; 2],
+}
+
+/// Panellings with more nodes than this compute the kernel's logarithms per frequency instead
+/// of keeping `PairLog`s (40 bytes per field point and node: 1.2 MB at 128 body panels).
+const PAIR_LOG_MAX_NODES: usize = 200;
 
 fn image(p: [f64; 2]) -> [f64; 2] {
     [p[0], -p[1]]
@@ -247,7 +264,22 @@ impl CloseFit {
                 r_nor_m[k] = dot(gm, pi.n) - dot(gmi, pi.n);
             }
         }
-        let s = CloseFit { panels, nb, nl, field, ends, tau, r_pot_d, r_pot_m, r_nor_d, r_nor_m };
+        let nn = panels.nodes.len();
+        let logs = if nn <= PAIR_LOG_MAX_NODES {
+            field
+                .iter()
+                .flat_map(|x| {
+                    panels.nodes.iter().map(move |q| {
+                        let (d, iqd) = minus_log_and_column(C64::new(x[1] + q[1], x[0] - q[0]));
+                        let (m, iqm) = minus_log_and_column(C64::new(x[1] + q[1], x[0] + q[0]));
+                        PairLog { d, m, iq: [iqd, iqm] }
+                    })
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
+        let s = CloseFit { panels, nb, nl, field, ends, tau, r_pot_d, r_pot_m, r_nor_d, r_nor_m, logs };
         if s.r_pot_d.iter().chain(&s.r_nor_d).chain(&s.r_pot_m).chain(&s.r_nor_m).any(|v| !v.is_finite()) {
             return Err(CoreError::Numerical("non-finite Rankine influence coefficients (degenerate panels)".into()));
         }
@@ -373,22 +405,31 @@ impl CloseFit {
         let inv_t: Vec<C64> = self.tau.iter().map(|t| C64::new(1.0, 0.0) / t).collect();
         let two_pi = 2.0 * PI;
         let inv_nu = 1.0 / nu; // a product per entry instead of two divisions
+        let ln_nu = nu.ln();
+        let with_logs = !self.logs.is_empty();
         for (fi, x) in self.field.iter().enumerate() {
             let ef = (C64::new(x[1], x[0]) * nu).exp();
             let on_body = fi < nb;
+            let logs = if with_logs { &self.logs[fi * nn..(fi + 1) * nn] } else { &[] };
             let nodes_out = vd.iter_mut().zip(vm.iter_mut());
-            for ((q, (vdk, vmk)), (end, enm)) in nodes.iter().zip(nodes_out).zip(en_d.iter().zip(&en_m)) {
+            for (k, ((q, (vdk, vmk)), (end, enm))) in nodes.iter().zip(nodes_out).zip(en_d.iter().zip(&en_m)).enumerate() {
                 // Z = (z + zeta) + i (y - eta) for the node and for its mirror (-eta, zeta).
                 let ud = C64::new(x[1] + q[1], x[0] - q[0]) * nu;
                 let um = C64::new(x[1] + q[1], x[0] + q[0]) * nu;
                 let ed = ef * end;
                 let em = ef * enm;
                 // a node on the centreline is its own mirror
-                let [kd, km] = if q[0] == 0.0 {
-                    let k = wave_kernel_impl::<FMA>(kt, ud, ed);
-                    [k, k]
-                } else {
-                    wave_kernel_pair_impl::<FMA>(kt, [ud, um], [ed, em])
+                let [kd, km] = match (logs.get(k), q[0] == 0.0) {
+                    (Some(l), true) => {
+                        let k = wave_kernel_known_impl::<FMA>(kt, ud, ed, l.d, l.iq[0], ln_nu);
+                        [k, k]
+                    }
+                    (Some(l), false) => wave_kernel_pair_known_impl::<FMA>(kt, [ud, um], [ed, em], [l.d, l.m], l.iq, ln_nu),
+                    (None, true) => {
+                        let k = wave_kernel_impl::<FMA>(kt, ud, ed);
+                        [k, k]
+                    }
+                    (None, false) => wave_kernel_pair_impl::<FMA>(kt, [ud, um], [ed, em]),
                 };
                 // free-surface field points need the potential only (f is singular at their
                 // own node and is not used)

@@ -630,7 +630,16 @@ fn small_kernel<const FMA: bool>(t: &Table, u: C64, eu: C64, r2: f64) -> WaveKer
     if u.re == 0.0 && u.im == 0.0 {
         return wave_kernel_exact(u);
     }
-    // sum_{k>=1} (-u)^k / (k k!) = u sum_k SMALL_COEF[k] u^k, as even + u odd (two short chains)
+    let s = small_series::<FMA>(u);
+    let lr = if r2 >= f64::MIN_POSITIVE { 0.5 * log_bins::<FMA>(r2).1 } else { 0.5 * r2.ln() };
+    let lnm = C64::new(lr, minus_arg::<FMA>(t, -u.re, u.im)); // ln(-u) without hypot
+    let core = -EULER_GAMMA - s;
+    WaveKernel { f: eu * (core - lnm), f0: eu * core - (eu - 1.0) * lnm }
+}
+
+/// sum_{k>=1} (-u)^k / (k k!) = u sum_k SMALL_COEF[k] u^k, as even + u odd (two short chains).
+#[inline(always)]
+fn small_series<const FMA: bool>(u: C64) -> C64 {
     let u2 = u * u;
     let mut e = C64::new(SMALL_COEF[SMALL_TERMS - 2], 0.0);
     let mut o = C64::new(SMALL_COEF[SMALL_TERMS - 1], 0.0);
@@ -640,11 +649,7 @@ fn small_kernel<const FMA: bool>(t: &Table, u: C64, eu: C64, r2: f64) -> WaveKer
         e = mul_add::<FMA>(e, u2, C64::new(SMALL_COEF[k], 0.0));
         o = mul_add::<FMA>(o, u2, C64::new(SMALL_COEF[k + 1], 0.0));
     }
-    let s = mul_add::<FMA>(o, u, e) * u;
-    let lr = if r2 >= f64::MIN_POSITIVE { 0.5 * log_bins::<FMA>(r2).1 } else { 0.5 * r2.ln() };
-    let lnm = C64::new(lr, minus_arg::<FMA>(t, -u.re, u.im)); // ln(-u) without hypot
-    let core = -EULER_GAMMA - s;
-    WaveKernel { f: eu * (core - lnm), f0: eu * core - (eu - 1.0) * lnm }
+    mul_add::<FMA>(o, u, e) * u
 }
 
 /// Table column of u = -xp + i y in the quarter plane (xp, y >= 0, not both 0).
@@ -663,6 +668,80 @@ fn minus_arg<const FMA: bool>(t: &Table, xp: f64, y: f64) -> f64 {
     let [phi0, c0, s0] = t.cols[column(xp, y)];
     let tn = (y * c0 - xp * s0) / (xp * c0 + y * s0);
     -(phi0 + atan_small::<FMA>(tn))
+}
+
+// ---- The kernel with its logarithm known -----------------------------------------------------
+//
+// ln(-u) = ln nu + ln(-Z) for u = nu Z, and the table column of u is that of Z (it depends on
+// the direction only): both are frequency-independent for a (field point, node) pair, so the
+// solver computes them once per panelling (`minus_log_and_column`) and each frequency needs
+// only ln nu. That leaves the Taylor polynomial, the ring (from the bits of |u|^2) and the
+// offset from the cell centre per evaluation.
+
+/// ln(-Z') and the table column of Z' = Re Z + i |Im Z| (the quarter-plane argument that
+/// `prepare` works with: Im u < 0 is conjugated), for Re Z <= 0; (NaN, 0) elsewhere and at 0.
+pub(crate) fn minus_log_and_column(z: C64) -> (C64, u8) {
+    let (xp, y) = (-z.re, z.im.abs());
+    if !(xp >= 0.0 && y >= 0.0) || (xp == 0.0 && y == 0.0) {
+        return (C64::new(f64::NAN, f64::NAN), 0);
+    }
+    (C64::new(0.5 * (xp * xp + y * y).ln(), -y.atan2(xp)), column(xp, y) as u8)
+}
+
+/// `prepare` with ln(-v) (v the quarter-plane argument) and the column given.
+#[inline(always)]
+fn prepare_known<const FMA: bool>(t: &Table, u: C64, eu: C64, lnm: C64, iq: usize) -> Prepared {
+    let flip = u.im < 0.0;
+    let v = if flip { u.conj() } else { C64::new(u.re, u.im.abs()) };
+    let ev = if flip { eu.conj() } else { eu };
+    let xp = -v.re;
+    let y = v.im;
+    let r2 = xp * xp + y * y;
+    if !(xp >= 0.0 && y >= 0.0) || r2 > TABLE_R1 * TABLE_R1 || !(lnm.re.is_finite() && lnm.im.is_finite()) {
+        // outside the fluid side, NaN, or the rare far arguments: the general path
+        return prepare::<FMA>(t, u, eu);
+    }
+    let k = if r2 < TABLE_R0 * TABLE_R0 {
+        if xp == 0.0 && y == 0.0 {
+            wave_kernel_exact(v)
+        } else {
+            let core = -EULER_GAMMA - small_series::<FMA>(v);
+            WaveKernel { f: ev * (core - lnm), f0: ev * core - (ev - 1.0) * lnm }
+        }
+    } else {
+        let bits = r2.to_bits();
+        let bin = ((bits >> 52) & 0x7ff) as i64 - 1023;
+        let bin = bin * LOG_BINS as i64 + ((bits >> (52 - LOG_BITS)) & (LOG_BINS as u64 - 1)) as i64;
+        let ring = ((bin - t.bin0).max(0) as usize).min(t.rings - 1);
+        let iq = iq.min(TABLE_NQ - 1);
+        let [_, c0, s0] = t.cols[iq];
+        let r0 = t.ring_r[ring];
+        let d = v - C64::new(-r0 * c0, r0 * s0);
+        let shift = if iq >= TABLE_NQ / 2 { C64::new(0.0, std::f64::consts::PI) * ev } else { C64::new(0.0, 0.0) };
+        return Prepared::Table(TableArg { cell: ring * TABLE_NQ + iq, d, shift, lnm, flip });
+    };
+    Prepared::Done(if flip { WaveKernel { f: k.f.conj(), f0: k.f0.conj() } } else { k })
+}
+
+/// `wave_kernel_pair_impl` given ln(-Z') and the column of each argument's Z (from
+/// `minus_log_and_column`) and ln nu, u = nu Z: the same values to rounding.
+#[inline(always)]
+pub(crate) fn wave_kernel_pair_known_impl<const FMA: bool>(t: &Table, u: [C64; 2], eu: [C64; 2], lnz: [C64; 2], iq: [u8; 2], ln_nu: f64) -> [WaveKernel; 2] {
+    let a = prepare_known::<FMA>(t, u[0], eu[0], C64::new(ln_nu + lnz[0].re, lnz[0].im), iq[0] as usize);
+    let b = prepare_known::<FMA>(t, u[1], eu[1], C64::new(ln_nu + lnz[1].re, lnz[1].im), iq[1] as usize);
+    match (a, b) {
+        (Prepared::Table(a), Prepared::Table(b)) => {
+            let [fa, fb] = poly_even_odd_pair::<FMA>([&t.cells[a.cell].df, &t.cells[b.cell].df], [a.d, b.d], [a.d * a.d, b.d * b.d]);
+            [a.finish(fa), b.finish(fb)]
+        }
+        (pa, pb) => [pa.resolve::<FMA>(t), pb.resolve::<FMA>(t)],
+    }
+}
+
+/// `wave_kernel_pair_known_impl` at one argument.
+#[inline(always)]
+pub(crate) fn wave_kernel_known_impl<const FMA: bool>(t: &Table, u: C64, eu: C64, lnz: C64, iq: u8, ln_nu: f64) -> WaveKernel {
+    prepare_known::<FMA>(t, u, eu, C64::new(ln_nu + lnz.re, lnz.im), iq as usize).resolve::<FMA>(t)
 }
 
 /// F0(u) only (field points on the free surface need no normal derivative): as `wave_kernel`.
