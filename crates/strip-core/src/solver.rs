@@ -27,7 +27,7 @@ use crate::error::CoreError;
 use crate::geometry::{ContourKind, PanelOptions, Panels, SectionGeometry, DEFAULT_BODY_PANELS};
 use crate::green::{rankine_gradient, rankine_potential, NodeValues};
 use crate::lu::solve_dense;
-use crate::special::{kernel_table, minus_log_and_column, wave_kernel_impl, wave_kernel_known_impl, wave_kernel_pair_impl, wave_kernel_pair_known_impl};
+use crate::special::{kernel_table, minus_log_and_column, wave_kernel_impl, wave_kernel_known_impl, wave_kernel_pair_impl, wave_kernel_pair_known_impl, wave_kernel_quad_known_impl, WaveKernel};
 use faer::linalg::solvers::Solve;
 use faer::Mat;
 use num_complex::Complex64 as C64;
@@ -195,6 +195,15 @@ struct PairLog {
 /// Panellings with more nodes than this compute the kernel's logarithms per frequency instead
 /// of keeping `PairLog`s (40 bytes per field point and node: 1.2 MB at 128 body panels).
 const PAIR_LOG_MAX_NODES: usize = 200;
+
+/// The kernel values at a node for the direct and the mirror segment ends; free-surface field
+/// points need the potential only (f is singular at their own node and is not used).
+#[inline(always)]
+fn node_values(kd: WaveKernel, km: WaveKernel, ed: C64, em: C64, on_body: bool) -> (NodeValues, NodeValues) {
+    let zero = C64::new(0.0, 0.0);
+    let (fd, fm) = if on_body { (kd.f, km.f) } else { (zero, zero) };
+    (NodeValues { f0: kd.f0, f: fd, e: ed }, NodeValues { f0: km.f0, f: fm, e: em })
+}
 
 fn image(p: [f64; 2]) -> [f64; 2] {
     [p[0], -p[1]]
@@ -411,13 +420,35 @@ impl CloseFit {
             let ef = (C64::new(x[1], x[0]) * nu).exp();
             let on_body = fi < nb;
             let logs = if with_logs { &self.logs[fi * nn..(fi + 1) * nn] } else { &[] };
-            let nodes_out = vd.iter_mut().zip(vm.iter_mut());
-            for (k, ((q, (vdk, vmk)), (end, enm))) in nodes.iter().zip(nodes_out).zip(en_d.iter().zip(&en_m)).enumerate() {
+            let mut k = 0;
+            while k < nn {
                 // Z = (z + zeta) + i (y - eta) for the node and for its mirror (-eta, zeta).
+                let q = nodes[k];
                 let ud = C64::new(x[1] + q[1], x[0] - q[0]) * nu;
                 let um = C64::new(x[1] + q[1], x[0] + q[0]) * nu;
-                let ed = ef * end;
-                let em = ef * enm;
+                let ed = ef * en_d[k];
+                let em = ef * en_m[k];
+                if with_logs && k + 1 < nn && q[0] != 0.0 && nodes[k + 1][0] != 0.0 {
+                    // two nodes at once (neither on the centreline)
+                    let q1 = nodes[k + 1];
+                    let ud1 = C64::new(x[1] + q1[1], x[0] - q1[0]) * nu;
+                    let um1 = C64::new(x[1] + q1[1], x[0] + q1[0]) * nu;
+                    let ed1 = ef * en_d[k + 1];
+                    let em1 = ef * en_m[k + 1];
+                    let (l0, l1) = (&logs[k], &logs[k + 1]);
+                    let r = wave_kernel_quad_known_impl::<FMA>(
+                        kt,
+                        [ud, um, ud1, um1],
+                        [ed, em, ed1, em1],
+                        [l0.d, l0.m, l1.d, l1.m],
+                        [l0.iq[0], l0.iq[1], l1.iq[0], l1.iq[1]],
+                        ln_nu,
+                    );
+                    (vd[k], vm[k]) = node_values(r[0], r[1], ed, em, on_body);
+                    (vd[k + 1], vm[k + 1]) = node_values(r[2], r[3], ed1, em1, on_body);
+                    k += 2;
+                    continue;
+                }
                 // a node on the centreline is its own mirror
                 let [kd, km] = match (logs.get(k), q[0] == 0.0) {
                     (Some(l), true) => {
@@ -431,11 +462,8 @@ impl CloseFit {
                     }
                     (None, false) => wave_kernel_pair_impl::<FMA>(kt, [ud, um], [ed, em]),
                 };
-                // free-surface field points need the potential only (f is singular at their
-                // own node and is not used)
-                let (fd, fm) = if on_body { (kd.f, km.f) } else { (zero, zero) };
-                *vdk = NodeValues { f0: kd.f0, f: fd, e: ed };
-                *vmk = NodeValues { f0: km.f0, f: fm, e: em };
+                (vd[k], vm[k]) = node_values(kd, km, ed, em, on_body);
+                k += 1;
             }
             let is_body = fi < nb;
             let is_lid = fi >= nb && fi < m;

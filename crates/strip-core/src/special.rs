@@ -410,6 +410,41 @@ unsafe fn poly_even_odd_pair_avx(c: [&[C64; TAYLOR_TERMS]; 2], d: [C64; 2], d2: 
     out
 }
 
+/// `poly_even_odd_pair_avx` for two pairs at once, their four chains interleaved (one pair's
+/// chains alone are latency-bound); bitwise the results of two pair calls.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx,fma")]
+#[inline]
+unsafe fn poly_even_odd_quad_avx(c: [&[C64; TAYLOR_TERMS]; 4], d: [C64; 4], d2: [C64; 4]) -> [C64; 4] {
+    use std::arch::x86_64::*;
+    let n = TAYLOR_TERMS;
+    let last_even = if n % 2 == 1 { n - 1 } else { n - 2 };
+    let last_odd = if n % 2 == 0 { n - 1 } else { n - 2 };
+    let d2re = [_mm256_setr_pd(d2[0].re, d2[0].re, d2[1].re, d2[1].re), _mm256_setr_pd(d2[2].re, d2[2].re, d2[3].re, d2[3].re)];
+    let d2im = [_mm256_setr_pd(d2[0].im, d2[0].im, d2[1].im, d2[1].im), _mm256_setr_pd(d2[2].im, d2[2].im, d2[3].im, d2[3].im)];
+    let mut e = [load_pair(&c[0][last_even], &c[1][last_even]), load_pair(&c[2][last_even], &c[3][last_even])];
+    let mut o = [load_pair(&c[0][last_odd], &c[1][last_odd]), load_pair(&c[2][last_odd], &c[3][last_odd])];
+    let mut k = last_even;
+    while k >= 2 {
+        k -= 2;
+        e[0] = mul_add_pair(e[0], d2re[0], d2im[0], load_pair(&c[0][k], &c[1][k]));
+        e[1] = mul_add_pair(e[1], d2re[1], d2im[1], load_pair(&c[2][k], &c[3][k]));
+    }
+    let mut k = last_odd;
+    while k >= 3 {
+        k -= 2;
+        o[0] = mul_add_pair(o[0], d2re[0], d2im[0], load_pair(&c[0][k], &c[1][k]));
+        o[1] = mul_add_pair(o[1], d2re[1], d2im[1], load_pair(&c[2][k], &c[3][k]));
+    }
+    let dre = [_mm256_setr_pd(d[0].re, d[0].re, d[1].re, d[1].re), _mm256_setr_pd(d[2].re, d[2].re, d[3].re, d[3].re)];
+    let dim = [_mm256_setr_pd(d[0].im, d[0].im, d[1].im, d[1].im), _mm256_setr_pd(d[2].im, d[2].im, d[3].im, d[3].im)];
+    let r = [mul_add_pair(o[0], dre[0], dim[0], e[0]), mul_add_pair(o[1], dre[1], dim[1], e[1])];
+    let mut out = [C64::new(0.0, 0.0); 4];
+    _mm256_storeu_pd(out.as_mut_ptr() as *mut f64, r[0]);
+    _mm256_storeu_pd(out.as_mut_ptr().add(2) as *mut f64, r[1]);
+    out
+}
+
 /// a b + c for complex numbers; with FMA the four real products fuse (only called from code
 /// compiled with the fma target feature when FMA is true).
 #[inline(always)]
@@ -729,6 +764,42 @@ fn prepare_known<const FMA: bool>(t: &Table, u: C64, eu: C64, lnm: C64, iq: usiz
 pub(crate) fn wave_kernel_pair_known_impl<const FMA: bool>(t: &Table, u: [C64; 2], eu: [C64; 2], lnz: [C64; 2], iq: [u8; 2], ln_nu: f64) -> [WaveKernel; 2] {
     let a = prepare_known::<FMA>(t, u[0], eu[0], C64::new(ln_nu + lnz[0].re, lnz[0].im), iq[0] as usize);
     let b = prepare_known::<FMA>(t, u[1], eu[1], C64::new(ln_nu + lnz[1].re, lnz[1].im), iq[1] as usize);
+    resolve_pair::<FMA>(t, a, b)
+}
+
+/// `wave_kernel_pair_known_impl` at two pairs of arguments (two nodes, each direct and mirror),
+/// the Taylor polynomials of all four interleaved where the CPU has avx and fma: the same
+/// results as two pair calls.
+#[inline(always)]
+pub(crate) fn wave_kernel_quad_known_impl<const FMA: bool>(t: &Table, u: [C64; 4], eu: [C64; 4], lnz: [C64; 4], iq: [u8; 4], ln_nu: f64) -> [WaveKernel; 4] {
+    #[cfg(target_arch = "x86_64")]
+    if FMA {
+        // (no closures here: they would not inherit the caller's fma target feature)
+        let p = [
+            prepare_known::<FMA>(t, u[0], eu[0], C64::new(ln_nu + lnz[0].re, lnz[0].im), iq[0] as usize),
+            prepare_known::<FMA>(t, u[1], eu[1], C64::new(ln_nu + lnz[1].re, lnz[1].im), iq[1] as usize),
+            prepare_known::<FMA>(t, u[2], eu[2], C64::new(ln_nu + lnz[2].re, lnz[2].im), iq[2] as usize),
+            prepare_known::<FMA>(t, u[3], eu[3], C64::new(ln_nu + lnz[3].re, lnz[3].im), iq[3] as usize),
+        ];
+        if let [Prepared::Table(a), Prepared::Table(b), Prepared::Table(c), Prepared::Table(d)] = &p {
+            let cells = [&t.cells[a.cell].df, &t.cells[b.cell].df, &t.cells[c.cell].df, &t.cells[d.cell].df];
+            // SAFETY: FMA is true only in code compiled for (and run on) CPUs with avx and fma.
+            let f = unsafe { poly_even_odd_quad_avx(cells, [a.d, b.d, c.d, d.d], [a.d * a.d, b.d * b.d, c.d * c.d, d.d * d.d]) };
+            return [a.finish(f[0]), b.finish(f[1]), c.finish(f[2]), d.finish(f[3])];
+        }
+        let [pa, pb, pc, pd] = p;
+        let first = resolve_pair::<FMA>(t, pa, pb);
+        let second = resolve_pair::<FMA>(t, pc, pd);
+        return [first[0], first[1], second[0], second[1]];
+    }
+    let a = wave_kernel_pair_known_impl::<FMA>(t, [u[0], u[1]], [eu[0], eu[1]], [lnz[0], lnz[1]], [iq[0], iq[1]], ln_nu);
+    let b = wave_kernel_pair_known_impl::<FMA>(t, [u[2], u[3]], [eu[2], eu[3]], [lnz[2], lnz[3]], [iq[2], iq[3]], ln_nu);
+    [a[0], a[1], b[0], b[1]]
+}
+
+/// Two prepared arguments evaluated, their polynomials side by side where both are tabulated.
+#[inline(always)]
+fn resolve_pair<const FMA: bool>(t: &Table, a: Prepared, b: Prepared) -> [WaveKernel; 2] {
     match (a, b) {
         (Prepared::Table(a), Prepared::Table(b)) => {
             let [fa, fb] = poly_even_odd_pair::<FMA>([&t.cells[a.cell].df, &t.cells[b.cell].df], [a.d, b.d], [a.d * a.d, b.d * b.d]);
@@ -797,6 +868,51 @@ mod tests {
         let t = table();
         let e = [u[0].exp(), u[1].exp()];
         (wave_kernel_pair_impl::<true>(t, u, e), [wave_kernel_impl::<true>(t, u[0], e[0]), wave_kernel_impl::<true>(t, u[1], e[1])])
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx,fma")]
+    unsafe fn fma_quad_and_pairs(u: [C64; 4], lnz: [C64; 4], iq: [u8; 4], ln_nu: f64) -> ([WaveKernel; 4], [WaveKernel; 4]) {
+        let t = table();
+        let e = u.map(|v| v.exp());
+        let a = wave_kernel_pair_known_impl::<true>(t, [u[0], u[1]], [e[0], e[1]], [lnz[0], lnz[1]], [iq[0], iq[1]], ln_nu);
+        let b = wave_kernel_pair_known_impl::<true>(t, [u[2], u[3]], [e[2], e[3]], [lnz[2], lnz[3]], [iq[2], iq[3]], ln_nu);
+        (wave_kernel_quad_known_impl::<true>(t, u, e, lnz, iq, ln_nu), [a[0], a[1], b[0], b[1]])
+    }
+
+    #[test]
+    fn kernel_with_known_logarithm_matches_the_general_one_and_quads_are_bitwise_pairs() {
+        // u = nu Z across every region, ln(-Z') and the column from Z, and ln nu: the same kernel
+        // to rounding; four at once bitwise two pairs.
+        let nu = 2.7;
+        let zs: Vec<C64> = (0..400)
+            .map(|i| {
+                let r = (0.01f64.ln() + (30.0f64 / 0.01).ln() * ((i * 37) % 400) as f64 / 399.0).exp();
+                C64::from_polar(r, std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * ((i * 101) % 400) as f64 / 399.0)
+            })
+            .map(|z| C64::new(z.re.min(0.0), z.im))
+            .collect();
+        let t = table();
+        for z in &zs {
+            let u = z * nu;
+            let (lnz, iq) = minus_log_and_column(*z);
+            let a = wave_kernel_known_impl::<false>(t, u, u.exp(), lnz, iq, nu.ln());
+            let b = wave_kernel_exact(u);
+            for (x, y) in [(a.f, b.f), (a.f0, b.f0)] {
+                assert!((x - y).norm() <= 1e-11 * (1.0 + y.norm()), "{u}: {x} vs {y}");
+            }
+        }
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("fma") && std::is_x86_feature_detected!("avx") {
+            for w in zs.windows(4) {
+                let l = [0, 1, 2, 3].map(|k| minus_log_and_column(w[k]));
+                // SAFETY: the features were detected at run time.
+                let (q, p) = unsafe { fma_quad_and_pairs([w[0] * nu, w[1] * nu, w[2] * nu, w[3] * nu], l.map(|v| v.0), l.map(|v| v.1), nu.ln()) };
+                for k in 0..4 {
+                    assert!(q[k].f == p[k].f && q[k].f0 == p[k].f0, "{w:?}");
+                }
+            }
+        }
     }
 
     #[test]
