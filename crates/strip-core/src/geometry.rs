@@ -355,6 +355,39 @@ impl SectionGeometry {
         }
         2.0 * self.contours.iter().flat_map(|c| c.points.iter()).map(|p| p[0]).fold(0.0, f64::max)
     }
+
+    /// True for a section with a contour off the centreline (a demihull or a submerged loop in
+    /// y > 0, mirrored): two bodies with open water between them.
+    pub fn is_twin(&self) -> bool {
+        self.contours.iter().any(|c| matches!(c.kind, ContourKind::Demihull | ContourKind::Submerged))
+    }
+
+    /// The breadth that says how finely the body panels resolve the radiated waves
+    /// (`solver::VALIDATED_NU_HALF_BEAM`): the beam of the monohull of the same panel density.
+    /// A centre hull's panels lie on its half girth, a demihull's on its whole girth (both
+    /// sides): a demihull of waterline breadth b with n panels is the monohull of beam b (same
+    /// shape) with n / 2 a side, as densely panelled as the monohull of beam 2 b (twice the
+    /// shape) with n. The N panels are spread over the port contours by length, so a contour of
+    /// length l gets N l / L of them (L all port contours): its monohull's beam is scaled by
+    /// L / l. For a section with demihulls: the largest such beam over its surface-piercing
+    /// contours (2 b L / l for a demihull, its waterline beam L / l for a centre hull); else
+    /// `reference_breadth` (a monohull: its waterline beam, as validated). A twin hull's overall
+    /// beam, outer side to outer side, would end the range several times too early.
+    pub fn resolution_breadth(&self) -> f64 {
+        if !self.contours.iter().any(|c| c.kind == ContourKind::Demihull) {
+            return self.reference_breadth();
+        }
+        let length = |c: &Contour| c.points.windows(2).map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1])).sum::<f64>();
+        let total: f64 = self.contours.iter().map(length).sum();
+        self.contours
+            .iter()
+            .map(|c| match c.kind {
+                ContourKind::Demihull => 2.0 * (c.points.last().unwrap()[0] - c.points[0][0]).abs() * total / length(c),
+                ContourKind::CentreHalf => 2.0 * c.points.last().unwrap()[0] * total / length(c),
+                ContourKind::CentreSubmerged | ContourKind::Submerged => 0.0,
+            })
+            .fold(0.0, f64::max)
+    }
 }
 
 /// The kind of a validated-so-far contour from where it starts and ends (see `ContourKind`).

@@ -23,5 +23,5 @@ pub use error::CoreError;
 pub use geometry::{PanelOptions, SectionGeometry, DEFAULT_BODY_PANELS, MAX_BODY_PANELS};
 pub use solver::{
     factor_solve_only, Assembled, CloseFit, DiffractionResult, FrequencyResult, InfiniteFrequencyResult, Panelling, Quadrature, RadiationResult,
-    SectionSolver, Wave, DOFS, ENERGY_FLOOR, ENERGY_RELATIVE_TOLERANCE, ROUNDOFF_FLOOR, VALIDATED_NU_HALF_BEAM,
+    far_field_damping, SectionSolver, Wave, DOFS, ENERGY_FLOOR, ENERGY_RELATIVE_TOLERANCE, ROUNDOFF_FLOOR, VALIDATED_NU_HALF_BEAM,
 };

@@ -92,6 +92,22 @@ pub struct FrequencyResult {
     /// partner, and where `SectionSolver::solve` fell back on the N-panel solution alone (a
     /// sharp resonance, see there).
     pub extrapolated: bool,
+    /// False where `SectionSolver::solve` answered a twin-hull frequency that no extrapolated
+    /// solution passed the energy check at (a gap resonance narrower than the panels resolve,
+    /// whose frequency moves with N): by the N-panel solution that balances its energy, or, where
+    /// none does, with the far-field damping (`far_field_damping`); see there. True for every
+    /// checked result that passed, and for unchecked ones (`Panelling::solve`, no lid).
+    pub resolved: bool,
+    /// The near-field/far-field disagreement of the solution that answered (before any damping
+    /// was replaced): the largest over the dofs of max(0, |b_jj - F_j| - floor_j) /
+    /// max(|b_jj|, F_j) (floor_j the energy check's `ENERGY_FLOOR` w S_j): at most
+    /// `ENERGY_RELATIVE_TOLERANCE` where the check passed; 0 where not measured
+    /// (`Panelling::solve`).
+    pub energy_mismatch: f64,
+    /// The N- and N/2-panel solutions' disagreement at the panelling that answered: the largest
+    /// over the dofs of |a_jj(N) - a_jj(N/2)| / max(|a_jj(N)|, |a_jj(N/2)|) (see
+    /// `RICHARDSON_DISAGREEMENT`); 0 without a Richardson partner.
+    pub panel_disagreement: f64,
     pub radiation: RadiationResult,
     pub diffraction: Vec<DiffractionResult>,
 }
@@ -632,6 +648,9 @@ impl CloseFit {
             omega,
             body_panels: nb,
             extrapolated: false,
+            resolved: true,
+            energy_mismatch: 0.0,
+            panel_disagreement: 0.0,
             radiation: RadiationResult {
                 added_mass,
                 damping,
@@ -749,6 +768,36 @@ fn balances_its_energy(r: &RadiationResult, omega: f64, size: f64) -> bool {
     })
 }
 
+/// `FrequencyResult::energy_mismatch` of radiation results: the largest over the dofs of
+/// max(0, |b_jj - F_j| - ENERGY_FLOOR w S_j) / max(|b_jj|, F_j), S_j as in `energy_mismatch`:
+/// the relative disagreement beyond the energy check's floor, at most
+/// `ENERGY_RELATIVE_TOLERANCE` where the check passes (its sign rule aside).
+fn relative_energy_mismatch(r: &RadiationResult, omega: f64, size: f64) -> f64 {
+    let a = &r.added_mass;
+    let scale = [a[0][0].abs(), a[1][1].abs(), a[2][2].abs().max(size * size * a[0][0].abs())];
+    (0..3)
+        .map(|j| {
+            let (b, flux) = (r.damping[j][j], r.energy_flux[j]);
+            let excess = ((b - flux).abs() - ENERGY_FLOOR * omega * scale[j]).max(0.0);
+            if excess > 0.0 {
+                excess / b.abs().max(flux)
+            } else {
+                0.0
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The damping matrix of the far-field waves: the energy the radiated waves of motions j and k
+/// carry away together, b_jk = rho g^2 / (2 w^3) Re sum_sides A_j conj(A_k) (the diagonal is
+/// `RadiationResult::energy_flux`). A Gram matrix: symmetric and positive semi-definite by
+/// construction, whatever the near field's resolution; equal to the near-field damping where
+/// the panels resolve the radiation (tests).
+pub fn far_field_damping(far_field: &[[C64; 2]; 3], rho: f64, g: f64, omega: f64) -> [[f64; 3]; 3] {
+    let c = rho * g * g / (2.0 * omega.powi(3));
+    std::array::from_fn(|j| std::array::from_fn(|k| c * (0..2).map(|s| (far_field[j][s] * far_field[k][s].conj()).re).sum::<f64>()))
+}
+
 /// A diagonal damping that passed the energy check while negative is zero to the method's
 /// resolution: return it as 0, so no negative diagonal damping leaves the solver.
 fn clamp_negative_damping(mut r: FrequencyResult) -> FrequencyResult {
@@ -776,6 +825,21 @@ pub const RICHARDSON_DISAGREEMENT: f64 = 0.05;
 fn outside_asymptotic_regime(fine: &RadiationResult, coarse: &RadiationResult) -> bool {
     let (a, ac) = (&fine.added_mass, &coarse.added_mass);
     (0..3).any(|j| (a[j][j] - ac[j][j]).abs() > RICHARDSON_DISAGREEMENT * a[j][j].abs().max(ac[j][j].abs()))
+}
+
+/// `FrequencyResult::panel_disagreement` of an N- (fine) and N/2-panel (coarse) solution.
+fn added_mass_disagreement(fine: &RadiationResult, coarse: &RadiationResult) -> f64 {
+    let (a, ac) = (&fine.added_mass, &coarse.added_mass);
+    (0..3)
+        .map(|j| {
+            let big = a[j][j].abs().max(ac[j][j].abs());
+            if big > 0.0 {
+                (a[j][j] - ac[j][j]).abs() / big
+            } else {
+                0.0
+            }
+        })
+        .fold(0.0, f64::max)
 }
 
 /// Richardson extrapolation of an O(1/N) quantity from N (fine) and N/2 (coarse) panels.
@@ -851,6 +915,7 @@ impl Panelling {
             if rc.radiation.waterline_potential[0].len() != r.radiation.waterline_potential[0].len() {
                 return Err(CoreError::Numerical("Richardson panellings disagree on the waterline points".into()));
             }
+            r.panel_disagreement = added_mass_disagreement(&r.radiation, &rc.radiation);
             if keep_fine {
                 fine = Some((r.clone(), outside_asymptotic_regime(&r.radiation, &rc.radiation)));
             }
@@ -999,27 +1064,48 @@ impl SectionSolver {
     /// where a diagonal damping disagrees with its far-field energy flux, or is negative (see
     /// `energy_mismatch`), the frequency is solved again with doubled body panels, up to
     /// `PanelOptions::max_body_panels` (beyond the validated range only with
-    /// `PanelOptions::refine_short_waves`); if none passes, a `CoreError::Numerical` names the dof,
-    /// the values and the panel counts tried. In the validated range a frequency that no
-    /// extrapolation passes but whose N-panel solution alone passes (a sharp resonance of the gap
-    /// between twin hulls, whose frequency moves with N) is answered by the finest such N-panel
-    /// solution (`FrequencyResult::extrapolated` false). `FrequencyResult::body_panels` says which
-    /// panelling answered. Without the lid (irregular frequencies kept by the caller's choice)
-    /// the check is not acted on.
+    /// `PanelOptions::refine_short_waves`). The validated range is omega^2 B / 2g <=
+    /// `VALIDATED_NU_HALF_BEAM`: for the sign rule B is the waterline beam
+    /// (`SectionGeometry::reference_breadth`), for the refinement the beam of the monohull of the
+    /// same panel density (`SectionGeometry::resolution_breadth`: the same for a monohull; for a
+    /// twin hull twice a demihull's breadth, not the overall beam). In the validated range a
+    /// twin-hull frequency that no extrapolation passes but whose N-panel solution alone passes
+    /// (a sharp resonance of the gap between twin hulls, whose frequency moves with N) is
+    /// answered by the finest such N-panel solution (`FrequencyResult::extrapolated` false; not
+    /// converged in N: flagged `FrequencyResult::resolved` false).
+    /// A twin-hull frequency (`SectionGeometry::is_twin`) that no panelling passes (a gap
+    /// resonance narrower than the panels resolve: its frequency moves with N, so no refinement
+    /// converges at a fixed frequency; or waves too short for the panels allowed) is answered,
+    /// not refused: by the finest tried panelling's extrapolated or N-panel solution,
+    /// whichever disagrees less with its energy flux, its damping replaced by the far-field
+    /// damping (`far_field_damping`: energy-conserving and positive semi-definite by
+    /// construction), flagged `FrequencyResult::resolved` false with the disagreement measured in
+    /// `FrequencyResult::energy_mismatch`. A single hull keeps the strict rule: if none passes,
+    /// a `CoreError::Numerical` names the dof, the values and the panel counts tried.
+    /// `FrequencyResult::body_panels` says which panelling answered. Without the lid (irregular
+    /// frequencies kept by the caller's choice) the check is not acted on.
     pub fn solve(&self, omega: f64, waves: &[Wave], rho: f64, g: f64) -> Result<FrequencyResult, CoreError> {
-        let strict = omega * omega * self.geom.reference_breadth() / (2.0 * g) <= VALIDATED_NU_HALF_BEAM;
-        let levels = if strict || self.opts.refine_short_waves { self.levels.len() } else { 1 };
+        let nu_half = |breadth: f64| omega * omega * breadth / (2.0 * g);
+        let strict = nu_half(self.geom.reference_breadth()) <= VALIDATED_NU_HALF_BEAM;
+        let resolving = strict || nu_half(self.geom.resolution_breadth()) <= VALIDATED_NU_HALF_BEAM;
+        let twin = self.geom.is_twin();
+        let levels = if resolving || self.opts.refine_short_waves { self.levels.len() } else { 1 };
+        let size = self.geom.scale;
+        let measured = |mut r: FrequencyResult| {
+            r.energy_mismatch = relative_energy_mismatch(&r.radiation, omega, size);
+            r
+        };
         let mut tried = Vec::new();
         let mut last = None;
         let mut finest = None;
         for level in 0..levels {
             let p = self.panelling(level)?;
-            let (r, fine) = p.solve_with_fine(omega, waves, rho, g, strict)?;
+            let (r, fine) = p.solve_with_fine(omega, waves, rho, g, resolving || twin)?;
             if !self.opts.lid {
-                return Ok(r);
+                return Ok(measured(r));
             }
-            match energy_mismatch(&r.radiation, omega, self.geom.scale, strict) {
-                None => return Ok(clamp_negative_damping(r)),
+            match energy_mismatch(&r.radiation, omega, size, strict) {
+                None => return Ok(clamp_negative_damping(measured(r))),
                 Some(m) => tried.push((p.n_body(), m)),
             }
             last = Some((p, fine));
@@ -1038,15 +1124,20 @@ impl SectionSolver {
         // disagree in an added mass; and where the N-panel damping balances its energy flux
         // without the floor's allowance, and is not negative.
         let stands_in = |f: &FrequencyResult| {
-            energy_mismatch(&f.radiation, omega, self.geom.scale, strict).is_none() && balances_its_energy(&f.radiation, omega, self.geom.scale)
+            energy_mismatch(&f.radiation, omega, size, strict).is_none() && balances_its_energy(&f.radiation, omega, size)
         };
         // Gap resonances need open water between surface-piercing hulls: a demihull and its mirror.
         let has_gap = self.geom.contours.iter().any(|c| c.kind == ContourKind::Demihull);
-        if let Some((p, Some((f, disagree)))) = last {
-            if has_gap && disagree && stands_in(&f) {
-                if let Some(f) = p.fine_on_quadrature(f) {
-                    return Ok(clamp_negative_damping(f));
-                }
+        // The finest N-panel solution on the Richardson quadrature, if any.
+        let fine_alone = match &last {
+            Some((p, Some((f, disagree)))) => p.fine_on_quadrature(f.clone()).map(|f| (f, *disagree)),
+            _ => None,
+        };
+        if let Some((f, disagree)) = &fine_alone {
+            if resolving && has_gap && *disagree && stands_in(f) {
+                let mut f = clamp_negative_damping(measured(f.clone()));
+                f.resolved = false;
+                return Ok(f);
             }
         }
         // Beside a gap resonance a twin hull's sway (or heave) radiation passes through a zero
@@ -1054,9 +1145,19 @@ impl SectionSolver {
         // negative by less than the energy floor at every panelling while meeting its flux. It is
         // zero to the method's resolution, as beyond the validated range: answered as 0. A single
         // hull keeps the strict sign rule (its tiny damping is an unresolved one).
-        if let Some(r) = finest {
-            if has_gap && energy_mismatch(&r.radiation, omega, self.geom.scale, false).is_none() {
-                return Ok(clamp_negative_damping(r));
+        if let Some(r) = &finest {
+            if has_gap && energy_mismatch(&r.radiation, omega, size, false).is_none() {
+                return Ok(clamp_negative_damping(measured(r.clone())));
+            }
+        }
+        // Unresolved on a twin hull: answered with the far-field damping and flagged (see above).
+        if twin {
+            let candidates = finest.into_iter().chain(fine_alone.map(|(f, _)| f)).map(measured);
+            let best = candidates.reduce(|a, b| if b.energy_mismatch < a.energy_mismatch { b } else { a });
+            if let Some(mut r) = best {
+                r.resolved = false;
+                r.radiation.damping = far_field_damping(&r.radiation.far_field, rho, g, omega);
+                return Ok(r);
             }
         }
         let (n_last, m) = tried[tried.len() - 1];

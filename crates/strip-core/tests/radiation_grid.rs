@@ -250,6 +250,9 @@ fn validated_shapes_pass_the_energy_check_unrefined_and_unchanged() {
                 for j in 0..3 {
                     unchecked.radiation.damping[j][j] = unchecked.radiation.damping[j][j].max(0.0);
                 }
+                // the checked solve measures its near/far-field disagreement (within the check's)
+                assert!(r.resolved && r.energy_mismatch <= ENERGY_RELATIVE_TOLERANCE, "{c:?} x {x}: {}", r.energy_mismatch);
+                unchecked.energy_mismatch = r.energy_mismatch;
                 assert_eq!(r, unchecked);
             }
         }

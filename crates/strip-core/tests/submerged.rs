@@ -216,3 +216,101 @@ fn gap_resonance_between_twin_boxes_is_answered_and_conserves_energy() {
     let (a_min, a_max) = rows.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, r)| (lo.min(r.added_mass[0][0]), hi.max(r.added_mass[0][0])));
     assert!(a_min < -5000.0 && a_max > 5000.0, "the sloshing resonance swings the sway added mass through zero: {a_min} .. {a_max}");
 }
+
+#[test]
+fn resolution_breadth_is_the_monohull_of_the_same_panel_density() {
+    // A monohull: its waterline beam, as validated. Twin boxes 1 m wide: 2 m, not the overall 4 m.
+    // A strut on a pod with a submerged loop beside it: 2 b scaled by (all contours' length) /
+    // (the demihull's), since the loop takes its share of the panels.
+    let mono = SectionGeometry::new(&[box_half(2.0, 1.0)]).unwrap();
+    assert_eq!(mono.resolution_breadth(), mono.waterline_beam());
+    assert!(!mono.is_twin());
+    let twin = SectionGeometry::new(&[vec![[1.0, 0.0], [1.0, -1.0], [2.0, -1.0], [2.0, 0.0]]]).unwrap();
+    assert!(twin.is_twin());
+    assert!((twin.waterline_beam() - 4.0).abs() < 1e-12 && (twin.resolution_breadth() - 2.0).abs() < 1e-12);
+    let demi = vec![[1.0, 0.0], [1.0, -1.0], [2.0, -1.0], [2.0, 0.0]];
+    let with_loop = SectionGeometry::new(&[demi, circle_loop(0.5, 4.0, 2.0, 64)]).unwrap();
+    let loop_length = 2.0 * PI * 0.5;
+    let expected = 2.0 * (3.0 + loop_length) / 3.0;
+    assert!((with_loop.resolution_breadth() / expected - 1.0).abs() < 2e-3, "{} vs {expected}", with_loop.resolution_breadth());
+}
+
+#[test]
+fn far_field_damping_is_the_near_field_damping_where_resolved() {
+    // The damping matrix of the radiated waves, b_jk = rho g^2 / (2 w^3) Re sum A_j conj(A_k),
+    // against the near-field (pressure) damping of every resolved frequency of twin boxes and a
+    // strut on a pod, off-diagonal sway-roll coupling included; symmetric, positive semi-definite.
+    let boxes = vec![[1.0, 0.0], [1.0, -1.0], [2.0, -1.0], [2.0, 0.0]];
+    let strut: Vec<[f64; 2]> = vec![[3.0, 0.0], [3.0, -2.0], [2.5, -2.5], [2.5, -3.5], [3.0, -4.0], [4.0, -4.0], [4.5, -3.5], [4.5, -2.5], [4.0, -2.0], [4.0, 0.0]];
+    let mut checked = 0;
+    for c in [boxes, strut] {
+        let s = SectionSolver::new(&[c.clone()], PanelOptions::default()).unwrap();
+        for i in 0..40 {
+            let w = 0.3 + 3.0 * i as f64 / 39.0;
+            let r = s.solve(w, &[], RHO, G).unwrap();
+            if !r.resolved {
+                continue;
+            }
+            checked += 1;
+            let bf = far_field_damping(&r.radiation.far_field, RHO, G, w);
+            let b = &r.radiation.damping;
+            for j in 0..3 {
+                assert!((bf[j][j] - r.radiation.energy_flux[j]).abs() <= 1e-12 * bf[j][j].abs().max(1e-300));
+                for k in 0..3 {
+                    assert_eq!(bf[j][k], bf[k][j]);
+                    let scale = (bf[j][j] * bf[k][k]).sqrt().max(b[j][j].abs().max(b[k][k].abs()));
+                    let floor = ENERGY_FLOOR * w * r.radiation.added_mass[j][j].abs().max(r.radiation.added_mass[k][k].abs());
+                    assert!((b[j][k] - bf[j][k]).abs() <= ENERGY_RELATIVE_TOLERANCE * scale + floor, "{c:?} w {w} b{j}{k}: {} vs far field {}", b[j][k], bf[j][k]);
+                }
+            }
+            // sway-roll block: a Gram matrix
+            assert!(bf[0][0] >= 0.0 && bf[2][2] >= 0.0 && bf[0][0] * bf[2][2] - bf[0][2] * bf[2][0] >= -1e-9 * bf[0][0] * bf[2][2]);
+        }
+    }
+    assert!(checked > 60, "{checked} resolved frequencies checked");
+}
+
+#[test]
+fn unresolved_gap_resonances_are_answered_with_far_field_damping_and_flagged() {
+    // Twin boxes across their piston and sloshing resonances and on into waves short for the
+    // panels (omega^2 / g up to 6.5 per m on 1 m boxes), on a panelling that may not refine (16
+    // panels, with Richardson's 8 and without): frequencies that no extrapolation resolves are
+    // answered, not refused, flagged `resolved` false, with energy-conserving damping: the
+    // N-panel solution that balances its energy, or where none does the far-field damping, its
+    // diagonal the energy flux to rounding and positive semi-definite. A single hull on a
+    // panelling that cannot refine keeps refusing.
+    let demi = vec![[1.0, 0.0], [1.0, -1.0], [2.0, -1.0], [2.0, 0.0]];
+    let (mut flagged, mut far_field) = ([0, 0], 0);
+    for (case, richardson) in [true, false].into_iter().enumerate() {
+        let opts = PanelOptions { body_panels: Some(16), max_body_panels: 16, richardson, ..PanelOptions::default() };
+        let s = SectionSolver::new(&[demi.clone()], opts).unwrap();
+        for i in 0..200 {
+            let w = 1.8 + 6.2 * i as f64 / 199.0;
+            let r = s.solve(w, &[], RHO, G).unwrap_or_else(|e| panic!("w={w}: refused: {e}"));
+            let rad = &r.radiation;
+            assert!(rad.added_mass.iter().flatten().chain(rad.damping.iter().flatten()).all(|v| v.is_finite()));
+            let bf = far_field_damping(&rad.far_field, RHO, G, w);
+            for j in 0..3 {
+                let (b, flux) = (rad.damping[j][j], rad.energy_flux[j]);
+                let floor = ENERGY_FLOOR * w * rad.added_mass[j][j].abs().max(if j == 2 { 4.0 * rad.added_mass[0][0].abs() } else { 0.0 });
+                assert!(b >= 0.0 && (b - flux).abs() <= ENERGY_RELATIVE_TOLERANCE * b.max(flux) + floor, "w={w} dof {j}: {b} vs {flux}");
+            }
+            if r.resolved {
+                assert!(r.energy_mismatch <= ENERGY_RELATIVE_TOLERANCE && r.extrapolated == richardson);
+                continue;
+            }
+            flagged[case] += 1;
+            if rad.damping == bf {
+                far_field += 1;
+                assert!(r.energy_mismatch.is_finite() && r.energy_mismatch >= 0.0, "w={w}: {}", r.energy_mismatch);
+                assert!(bf[0][0] * bf[2][2] >= bf[0][2] * bf[2][0] * (1.0 - 1e-12));
+            } else {
+                assert!(richardson && !r.extrapolated, "w={w}: a flagged answer is the N-panel one or the far-field damping");
+            }
+        }
+    }
+    assert!(flagged[0] > 0 && flagged[1] > 0 && far_field > 0, "the test must reach unresolved frequencies: {flagged:?} flagged, {far_field} far-field");
+    let single = SectionSolver::new(&[common::five_point()], PanelOptions { max_body_panels: 32, ..PanelOptions::default() }).unwrap();
+    let refused = (0..60).filter(|i| single.solve(0.2 + 0.1 * *i as f64, &[], RHO, G).is_err()).count();
+    assert!(refused > 0, "the single hull keeps refusing unresolved frequencies");
+}
