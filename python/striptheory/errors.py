@@ -19,3 +19,9 @@ class GeometryError(InputError):
 
 class NumericalError(StripTheoryError, RuntimeError):
     """A solve that did not produce a finite answer for valid input."""
+
+
+class ResolutionWarning(UserWarning):
+    """A result that was answered but is flagged: the panels do not resolve it (a twin hull's gap
+    resonance narrower than the panelling resolves at a fixed frequency), named by station and
+    frequency; the flag is in the results too (``resolved`` False)."""

@@ -74,10 +74,18 @@ fn read_sections<'py>(py: Python<'py>, sections: &[Option<Vec<PyReadonlyArray2<'
 /// Each (station, frequency) is energy-checked (diagonal damping against the energy flux of
 /// the radiated waves, `energy_flux` (n_station, n_freq, 3)); where it fails, the body panels
 /// of that frequency are doubled while they stay <= max_panels (default 512), but only inside
-/// the validated range omega^2 B / 2g <= 6: beyond it the requested panelling is kept (the
-/// callers of this function choose the panels of short waves per frequency band themselves)
-/// and a failed check raises NumericalError ("increase the panel count"), as before.
-/// `body_panels` (n_station, n_freq) gives the count used. `source_strength` and the
+/// the validated range omega^2 B / 2g <= 6 (B the waterline beam of a monohull, twice a
+/// demihull's breadth for a twin hull: the core's `resolution_breadth`): beyond it the requested
+/// panelling is kept (the callers of this function choose the panels of short waves per
+/// frequency band themselves) and a failed check on a single hull raises NumericalError
+/// ("increase the panel count"), as before.
+/// `body_panels` (n_station, n_freq) gives the count used. A twin-hull frequency that no
+/// extrapolated solution passes (a gap resonance narrower than the panels resolve) is answered
+/// by the N-panel solution that balances its energy or else with its far-field damping, and
+/// `resolved` (n_station, n_freq) is False there; `energy_mismatch` (n_station, n_freq) is the
+/// answering solution's near/far-field disagreement max_j max(0, |b_jj - F_j| - floor_j) /
+/// max(|b_jj|, F_j) before any replacement (at most 0.1 where the energy check passed), `panel_disagreement` its N vs N/2 one max_j |a_jj(N) -
+/// a_jj(N/2)| / max (the core's `FrequencyResult`). `source_strength` and the
 /// diffraction source strengths are given on the requested panelling (`panels`) only: NaN for
 /// a frequency that was solved on a refined one.
 #[pyfunction]
@@ -129,6 +137,9 @@ fn solve_sections<'py>(
     let mut dp = Array4::<C64>::from_elem((ns, nf, nw, np), z);
     let mut dff = Array4::<C64>::from_elem((ns, nf, nw, 2), z);
     let mut extrapolated = Array2::<bool>::from_elem((ns, nf), false);
+    let mut resolved = Array2::<bool>::from_elem((ns, nf), true);
+    let mut mismatch = Array2::<f64>::zeros((ns, nf));
+    let mut disagreement = Array2::<f64>::zeros((ns, nf));
     let mut wy = Array2::<f64>::zeros((ns, np));
     let mut wvalid = Array2::<bool>::from_elem((ns, np), false);
     let mut used = Array2::<i64>::zeros((ns, nf));
@@ -159,6 +170,9 @@ fn solve_sections<'py>(
             let rad = &r.radiation;
             used[(s, f)] = r.body_panels as i64;
             extrapolated[(s, f)] = r.extrapolated;
+            resolved[(s, f)] = r.resolved;
+            mismatch[(s, f)] = r.energy_mismatch;
+            disagreement[(s, f)] = r.panel_disagreement;
             // source strengths of a refined panelling do not fit the requested one's panels
             let refined = r.body_panels != solver.n_body();
             if refined {
@@ -230,6 +244,9 @@ fn solve_sections<'py>(
     d.set_item("diffraction_potential", dp.into_pyarray(py))?;
     d.set_item("diffraction_far_field", dff.into_pyarray(py))?;
     d.set_item("extrapolated", extrapolated.into_pyarray(py))?;
+    d.set_item("resolved", resolved.into_pyarray(py))?;
+    d.set_item("energy_mismatch", mismatch.into_pyarray(py))?;
+    d.set_item("panel_disagreement", disagreement.into_pyarray(py))?;
     d.set_item("waterline_y", wy.into_pyarray(py))?;
     d.set_item("waterline_valid", wvalid.into_pyarray(py))?;
     d.set_item("source_strength", src_list)?;
@@ -251,7 +268,9 @@ fn solve_sections<'py>(
 /// None (the default panelling everywhere) or a list with one body panel count (or None) per
 /// station. max_panels: where a frequency fails the energy check (damping against the far-field
 /// energy flux), its body panels are doubled while the count stays <= max_panels (see the core's
-/// ENERGY_RELATIVE_TOLERANCE); if none passes, NumericalError naming station, frequency, dof.
+/// ENERGY_RELATIVE_TOLERANCE); if none passes, NumericalError naming station, frequency, dof
+/// (a single hull), or (a twin hull) the frequency answered with its far-field damping and
+/// flagged in `resolved`.
 ///
 /// Returns a list, one entry per station: None for a zero-breadth station, else a dict
 ///   omega                 (n_f,) rad/s
@@ -263,6 +282,10 @@ fn solve_sections<'py>(
 ///   waterline_y           (n_wl,) port points, then their starboard mirrors
 ///   body_panels           (n_f,) int, body panels of the panelling that answered
 ///   quadrature_index      (n_f,) int, the entry of `quadratures` holding that panelling
+///   resolved              (n_f,) bool, False where no extrapolated solution passed the energy
+///                         check (a twin hull's unresolved gap resonance; as solve_sections)
+///   energy_mismatch, panel_disagreement  (n_f,) the answering solution's near/far-field and
+///                         N vs N/2 disagreements (as solve_sections)
 ///   added_mass_inf        (3, 3) the requested panelling's a(inf) (phi = 0 on z = 0), [radiating, influenced]
 ///   quadratures           list, the requested panelling first, one dict per panelling used:
 ///       body_panels       int
@@ -394,6 +417,9 @@ fn station_grid_dict<'py>(py: Python<'py>, solver: &SectionSolver, grid: &Statio
     d.set_item("waterline_y", Array1::from(wl).into_pyarray(py))?;
     d.set_item("body_panels", Array1::from_iter(r.iter().map(|x| x.body_panels as i64)).into_pyarray(py))?;
     d.set_item("quadrature_index", qindex.into_pyarray(py))?;
+    d.set_item("resolved", Array1::from_iter(r.iter().map(|x| x.resolved)).into_pyarray(py))?;
+    d.set_item("energy_mismatch", Array1::from_iter(r.iter().map(|x| x.energy_mismatch)).into_pyarray(py))?;
+    d.set_item("panel_disagreement", Array1::from_iter(r.iter().map(|x| x.panel_disagreement)).into_pyarray(py))?;
     let base = grid.infinite.first().ok_or_else(|| to_py_err(py, CoreError::Numerical("no infinite-frequency result".into())))?;
     d.set_item("added_mass_inf", radiating_first(&base.added_mass).into_pyarray(py))?;
     d.set_item("quadratures", quads)?;

@@ -59,6 +59,7 @@ from striptheory.errors import InputError
 from striptheory.geometry.curves import polyline_length
 from striptheory.geometry.section import Section
 from striptheory.hydro.section import DEFAULT_BODY_PANELS
+from striptheory.hydro.stations import warn_unresolved
 
 #: Top of the resolved range in omega_e^2 B / (2 g) (it may end lower where the panels resolve less).
 NU_HALF_BEAM_TOP = 9.0
@@ -230,6 +231,11 @@ class StationGrid:
     waterline_potential: np.ndarray | None = None                                       # (n, 3, n_wl)
     waterline_y: np.ndarray | None = None
     body_panels: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    # the core's flags per node: False where a twin hull's gap resonance is not resolved, and the
+    # answer's near/far-field and N vs N/2 disagreements (striptheory.hydro.stations.solve_sections)
+    resolved: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
+    energy_mismatch: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    panel_disagreement: np.ndarray = field(default_factory=lambda: np.zeros(0))
     potential: list = field(default_factory=list)     # per node: (quadrature key, (3, nq) psi at the port nodes)
     quadratures: dict = field(default_factory=dict)   # body panels -> Quadrature
     added_mass_inf: np.ndarray | None = None          # (3, 3) [radiating, influenced]
@@ -265,6 +271,9 @@ class StationGrid:
         self.waterline_potential = wl[np.argsort(omega)] if self.waterline_potential is None else join(
             self.waterline_potential, wl)
         self.body_panels = join(self.body_panels, np.asarray(result["body_panels"], dtype=int))
+        self.resolved = join(self.resolved, np.asarray(result["resolved"], dtype=bool))
+        self.energy_mismatch = join(self.energy_mismatch, result["energy_mismatch"])
+        self.panel_disagreement = join(self.panel_disagreement, result["panel_disagreement"])
         merged = self.potential + potential
         self.potential = [merged[i] for i in order]
 
@@ -370,6 +379,11 @@ class FrequencyGrids:
             if not new:
                 break
             self._solve(new)
+        for bands in self.stations:
+            if bands is not None:
+                flagged = lambda name: np.concatenate([getattr(b, name)[~b.resolved] for b in bands])  # noqa: E731
+                warn_unresolved(bands[0].index, flagged("omega"), flagged("energy_mismatch"),
+                                flagged("panel_disagreement"), flagged("body_panels"))
 
     def _solve(self, frequencies: dict) -> None:
         """One core call for the bands in ``frequencies`` (band index -> omega array)."""
@@ -476,11 +490,19 @@ class FrequencyGrids:
                 flat(G)[sub] = np.einsum("km,mjk->kj", tw, G_stack[:, :, we[above]])
         return a, b, G
 
+    @property
+    def unresolved(self) -> list:
+        """(station, omega_e) of the grid nodes the core flagged (``resolved`` False), in order."""
+        return [(b.index, float(w)) for bands in self.stations or [] if bands is not None
+                for b in bands for w in b.omega[~b.resolved]]
+
     def summary(self) -> dict:
         """Per station (zero-breadth: 0 / NaN): grid nodes, body panels, top of the resolved range
-        (omega_e^2 B / 2 g) and the estimated interpolation error (fraction of the peak)."""
+        (omega_e^2 B / 2 g), the estimated interpolation error (fraction of the peak) and the grid
+        nodes the core flagged unresolved (a twin hull's gap resonance, ``resolved`` False)."""
         rows = self.stations or []
         get = lambda f, empty: np.array([f(s) if s is not None else empty for s in rows])  # noqa: E731
         return dict(nodes=get(lambda s: sum(b.omega.size for b in s), 0), panels=get(lambda s: s[-1].panels, 0),
                     nu_half_beam_top=get(lambda s: s[-1].nu_top * s[-1].beam / 2.0, np.nan),
-                    interpolation_error=get(lambda s: max(b.interpolation_error for b in s), np.nan))
+                    interpolation_error=get(lambda s: max(b.interpolation_error for b in s), np.nan),
+                    unresolved=get(lambda s: sum(int((~b.resolved).sum()) for b in s), 0))

@@ -7,13 +7,14 @@ station is returned as exactly zero and ``zero_breadth`` is True for it.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Sequence
 
 import numpy as np
 import xarray as xr
 
 from striptheory import _core
-from striptheory.errors import InputError
+from striptheory.errors import InputError, ResolutionWarning
 from striptheory.geometry.curves import polyline_length
 from striptheory.geometry.section import Section
 from striptheory.hydro.section import (
@@ -26,7 +27,7 @@ from striptheory.hydro.section import (
     _waves,
 )
 
-__all__ = ["ZERO_BREADTH", "section_solver_from_core", "solve_sections"]
+__all__ = ["ZERO_BREADTH", "section_solver_from_core", "solve_sections", "warn_unresolved"]
 
 #: Marker for a station without immersed breadth (its results are zeros).
 ZERO_BREADTH = None
@@ -59,7 +60,8 @@ def automatic_panels(omega_e, girth: float, g: float) -> np.ndarray:
 def _empty_results(part: dict, n_stations: int, n_freq: int, n_wl: int) -> dict:
     """Zero arrays (station, frequency, ...) shaped like a core result, waterline points padded."""
     r = {"waterline_y": np.zeros((n_stations, n_wl)), "waterline_valid": np.zeros((n_stations, n_wl), dtype=bool),
-         "body_panels": np.zeros((n_stations, n_freq), dtype=int)}
+         "body_panels": np.zeros((n_stations, n_freq), dtype=int), "resolved": np.ones((n_stations, n_freq), dtype=bool),
+         "energy_mismatch": np.zeros((n_stations, n_freq)), "panel_disagreement": np.zeros((n_stations, n_freq))}
     for name in _PER_FREQUENCY:
         shape = list(part[name].shape)
         shape[0], shape[1] = n_stations, n_freq
@@ -69,12 +71,33 @@ def _empty_results(part: dict, n_stations: int, n_freq: int, n_wl: int) -> dict:
     return r
 
 
+def warn_unresolved(station: int, omega, energy_mismatch, panel_disagreement, body_panels, *, stacklevel=3) -> None:
+    """One ResolutionWarning for a station's flagged frequencies (the core's ``resolved`` False):
+    a twin hull's frequency that no extrapolated panelling resolves (a gap resonance narrower than
+    the panels resolve, whose frequency moves with the panel count; or waves short for the panels
+    allowed), answered by the finest N-panel solution that balances its energy or with the
+    far-field damping."""
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    if omega.size == 0:
+        return
+    order = np.argsort(omega)
+    shown = ", ".join(f"{w:.4g}" for w in omega[order][:8]) + (f", ... ({omega.size} in all)" if omega.size > 8 else "")
+    warnings.warn(
+        f"station {station}: omega_e = {shown} rad/s: the twin hull's radiation is not resolved by the panels (a gap "
+        "resonance whose frequency moves with the panel count, or waves short for the panels): N vs N/2 added mass "
+        f"differ by up to {np.max(panel_disagreement):.1%}, the near-field damping and the far-field energy flux by up "
+        f"to {np.max(energy_mismatch):.1%}, at up to {int(np.max(body_panels))} panels; answered with energy-conserving "
+        "damping (the N-panel solution's, or the far-field one) and flagged resolved = False", ResolutionWarning,
+        stacklevel=stacklevel)
+
+
 def _store_station(r: dict, part: dict, station: int, idx: np.ndarray) -> None:
     """Copy a one-station core result for frequencies ``idx`` into the results ``r``."""
     n = part["waterline_y"].shape[1]
     r["waterline_y"][station, :n] = part["waterline_y"][0]
     r["waterline_valid"][station, :n] = part["waterline_valid"][0]
-    r["body_panels"][station, idx] = part["body_panels"][0]
+    for name in ("body_panels", "resolved", "energy_mismatch", "panel_disagreement"):
+        r[name][station, idx] = part[name][0]
     for name in _PER_FREQUENCY:
         value = part[name][0]
         if name in ("waterline_potential", "diffraction_potential"):
@@ -113,6 +136,11 @@ def solve_sections(sections: Sequence[Section | None], omega_e, *, wave_number=N
                                         (station, omega_e, wave, influenced_dof), per unit wave amplitude
       diffraction_potential             (station, omega_e, wave, waterline_point)
       zero_breadth                      (station,)
+      body_panels, resolved, energy_mismatch, panel_disagreement
+                                        (station, omega_e): the panels that answered; False where a
+                                        twin hull's gap resonance is not resolved (a ResolutionWarning
+                                        names station and frequency; the core's FrequencyResult); the
+                                        answer's near/far-field and N vs N/2 disagreements
     Conventions as in striptheory.hydro.section (time factor e^{+i omega t}, roll about (0, 0)).
     """
     secs = list(sections)
@@ -160,6 +188,10 @@ def solve_sections(sections: Sequence[Section | None], omega_e, *, wave_number=N
                                  bool(richardson), bool(parallel))
     if progress is not None:
         progress(total, total)
+    for i in np.flatnonzero(~r["resolved"].all(axis=1)):
+        bad = ~r["resolved"][i]
+        warn_unresolved(int(i), w[bad], r["energy_mismatch"][i, bad], r["panel_disagreement"][i, bad],
+                        r["body_panels"][i, bad])
     ds = xr.Dataset(
         {
             "added_mass": (("station", "omega_e", "radiating_dof", "influenced_dof"), r["added_mass"]),
@@ -176,6 +208,18 @@ def solve_sections(sections: Sequence[Section | None], omega_e, *, wave_number=N
             "body_panels": (("station", "omega_e"), np.asarray(r["body_panels"], dtype=int),
                             {"long_name": "body panels (port side) that answered: the chosen count, or more where "
                                           "the core's energy check refined"}),
+            "resolved": (("station", "omega_e"), np.asarray(r["resolved"], dtype=bool),
+                         {"long_name": "False where no extrapolated solution met the energy check: a twin hull's gap "
+                                       "resonance narrower than the panels resolve (answered by the N-panel solution "
+                                       "that balances its energy, or with the far-field damping; ResolutionWarning)"}),
+            "energy_mismatch": (("station", "omega_e"), np.asarray(r["energy_mismatch"], dtype=float),
+                                {"long_name": "near-field damping against far-field energy flux of the answering "
+                                              "solution beyond the energy check's floor, max over dofs of max(0, |b_jj - F_j| - "
+                                              "floor_j) / max(|b_jj|, F_j), before any replacement (<= 0.1 where "
+                                              "the check passed)"}),
+            "panel_disagreement": (("station", "omega_e"), np.asarray(r["panel_disagreement"], dtype=float),
+                                   {"long_name": "N- against N/2-panel diagonal added mass of the answering panelling, "
+                                                 "max over dofs of the relative difference (0 without Richardson)"}),
         },
         coords={
             "station": np.arange(len(secs)),
@@ -209,7 +253,8 @@ def section_solver_from_core(stations, *, rho, g, panels=None, progress=None):
 
     ``stations``: hull.underwater_sections(...) output; dry or zero-breadth stations (no
     contours) get zero coefficients so the integration keeps the hull's own end stations (a
-    pointed end then carries no transom term by itself).
+    pointed end then carries no transom term by itself). The solver's ``unresolved`` lists the
+    (station, omega_e) that the core flagged (``resolved`` False) in its calls.
     """
     if not any(s.contours for s in stations):
         raise InputError("hull: no station is immersed at this draught and trim")
@@ -219,6 +264,8 @@ def section_solver_from_core(stations, *, rho, g, panels=None, progress=None):
     def solver(omega_e, wave_number, heading):
         ds = solve_sections(sections, omega_e, wave_number=wave_number, heading=np.degrees(heading), rho=rho, g=g,
                             panels=panels, progress=progress)
+        station, freq = np.nonzero(~ds["resolved"].values)
+        solver.unresolved.extend(zip(station.tolist(), ds["omega_e"].values[freq].tolist()))
         out = {}
         for name in ("added_mass", "radiation_damping"):
             out[name] = ds[name].transpose("omega_e", "station", "influenced_dof", "radiating_dof").values
@@ -226,6 +273,7 @@ def section_solver_from_core(stations, *, rho, g, panels=None, progress=None):
             out[name] = ds[name].transpose("omega_e", "wave", "station", "influenced_dof").values
         return out
 
+    solver.unresolved = []      # (station, omega_e) the core flagged, over every call (ResolutionWarning)
     return solver
 
 

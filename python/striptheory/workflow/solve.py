@@ -202,11 +202,23 @@ def solve(case, *, method: str = "auto", diffraction: str | None = None, panels=
         method=("grid" if grid else "exact") if section_solver is None else "given section solver",
     )
     _add_limiting_added_mass(ds, stations, x, case, panels)
+    _add_unresolved(ds, solver)
     if isinstance(solver, FrequencyGrids):
         grid = solver.summary()
         ds.attrs.update(grid_tolerance=float(grid_tolerance),
                         **{f"grid_{name}": np.asarray(value) for name, value in grid.items()})
     return ds
+
+
+def _add_unresolved(ds, solver) -> None:
+    """The section frequencies the core flagged unresolved (a twin hull's gap resonance, warned
+    as ResolutionWarning): their count, and when there are any their stations and encounter
+    frequencies (the grid path: grid nodes; the exact path: evaluated frequencies)."""
+    flagged = list(getattr(solver, "unresolved", None) or [])
+    ds.attrs["unresolved_sections"] = len(flagged)
+    if flagged:
+        ds.attrs["unresolved_station"] = np.array([s for s, _ in flagged], dtype=int)
+        ds.attrs["unresolved_omega_e"] = np.array([w for _, w in flagged], dtype=float)
 
 
 def _crossflow_options(case, stations, x) -> dict:
