@@ -80,8 +80,8 @@ def warn_unresolved(station: int, omega, energy_mismatch, panel_disagreement, bo
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     if omega.size == 0:
         return
-    order = np.argsort(omega)
-    shown = ", ".join(f"{w:.4g}" for w in omega[order][:8]) + (f", ... ({omega.size} in all)" if omega.size > 8 else "")
+    distinct = np.unique(omega)          # sorted; a call may solve a frequency for several wave sets
+    shown = ", ".join(f"{w:.4g}" for w in distinct[:8]) + (f", ... ({distinct.size} in all)" if distinct.size > 8 else "")
     warnings.warn(
         f"station {station}: omega_e = {shown} rad/s: the twin hull's radiation is not resolved by the panels (a gap "
         "resonance whose frequency moves with the panel count, or waves short for the panels): N vs N/2 added mass "
@@ -265,7 +265,8 @@ def section_solver_from_core(stations, *, rho, g, panels=None, progress=None):
         ds = solve_sections(sections, omega_e, wave_number=wave_number, heading=np.degrees(heading), rho=rho, g=g,
                             panels=panels, progress=progress)
         station, freq = np.nonzero(~ds["resolved"].values)
-        solver.unresolved.extend(zip(station.tolist(), ds["omega_e"].values[freq].tolist()))
+        flagged = set(solver.unresolved) | set(zip(station.tolist(), ds["omega_e"].values[freq].tolist()))
+        solver.unresolved[:] = sorted(flagged)
         out = {}
         for name in ("added_mass", "radiation_damping"):
             out[name] = ds[name].transpose("omega_e", "station", "influenced_dof", "radiating_dof").values
@@ -273,7 +274,7 @@ def section_solver_from_core(stations, *, rho, g, panels=None, progress=None):
             out[name] = ds[name].transpose("omega_e", "wave", "station", "influenced_dof").values
         return out
 
-    solver.unresolved = []      # (station, omega_e) the core flagged, over every call (ResolutionWarning)
+    solver.unresolved = []      # distinct (station, omega_e) the core flagged over every call (ResolutionWarning)
     return solver
 
 
