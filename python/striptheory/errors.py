@@ -23,6 +23,12 @@ class NumericalError(StripTheoryError, RuntimeError):
     """A solve that did not produce a finite answer for valid input."""
 
 
+class ResolutionWarning(UserWarning):
+    """A result that was answered but is flagged: the panels do not resolve it (a twin hull's gap
+    resonance narrower than the panelling resolves at a fixed frequency), named by station and
+    frequency; the flag is in the results too (``resolved`` False)."""
+
+
 def check_positive(name: str, value, unit: str = "") -> float:
     """``value`` as a float if it is finite and > 0, else an InputError naming ``name``, the value
     and what was expected (``unit``: the expected unit, e.g. "m", for the message)."""
