@@ -99,8 +99,10 @@ def test_what_was_answered_before_is_unchanged_and_what_was_refused_is_answered_
                     now = [float(ds[name].values[0, k, ["sway", "heave", "roll"].index(i), ["sway", "heave", "roll"].index(j)])
                            for i, j in entries]
                     before = [float(r[f"{prefix}_{i}_{j}"]) for i, j in entries]
-                    # to rounding: the core's assembly and LU sum in another order since its speed work
-                    assert np.allclose(now, before, rtol=1e-12, atol=0.0), (hull, station, OMEGA[k], name, now, before)
+                    # to rounding (1e-12 of the largest entry): the core's assembly and LU sum in
+                    # another order since its speed work
+                    scale = 1e-12 * max(abs(v) for v in before)
+                    assert np.allclose(now, before, rtol=0.0, atol=scale), (hull, station, OMEGA[k], name, now, before)
     assert refused >= 10, refused
 
 
