@@ -499,6 +499,8 @@ pub(crate) fn wave_kernel_pair_impl<const FMA: bool>(t: &Table, u: [C64; 2], eu:
 enum Prepared {
     Done(WaveKernel),
     Table(TableArg),
+    /// |u| < TABLE_R0 with ln(-u) known (`prepare_known`): the series is still to be summed.
+    Small(SmallArg),
 }
 
 impl Prepared {
@@ -507,8 +509,62 @@ impl Prepared {
         match self {
             Prepared::Done(k) => k,
             Prepared::Table(p) => p.finish(poly_even_odd::<FMA>(&t.cells[p.cell].df, p.d, p.d * p.d)),
+            Prepared::Small(p) => p.finish(small_series::<FMA>(p.v)),
         }
     }
+}
+
+/// A small argument (quarter-plane v, e^v, ln(-v), whether u was conjugated).
+struct SmallArg {
+    v: C64,
+    ev: C64,
+    lnm: C64,
+    flip: bool,
+}
+
+impl SmallArg {
+    /// The kernel from the series sum (`small_series`), as `small_kernel`.
+    #[inline(always)]
+    fn finish(&self, s: C64) -> WaveKernel {
+        let core = -EULER_GAMMA - s;
+        let (ev, lnm) = (self.ev, self.lnm);
+        let k = WaveKernel { f: ev * (core - lnm), f0: ev * core - (ev - 1.0) * lnm };
+        if self.flip {
+            WaveKernel { f: k.f.conj(), f0: k.f0.conj() }
+        } else {
+            k
+        }
+    }
+}
+
+/// `small_series` at four arguments (v, v^2 given), two per 256-bit register: bitwise the
+/// scalar fma form (`mul_add::<true>`), without the final product by v.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx,fma")]
+#[inline]
+unsafe fn small_series_quad_avx(v: [C64; 4], v2: [C64; 4]) -> [C64; 4] {
+    use std::arch::x86_64::*;
+    let v2re = [_mm256_setr_pd(v2[0].re, v2[0].re, v2[1].re, v2[1].re), _mm256_setr_pd(v2[2].re, v2[2].re, v2[3].re, v2[3].re)];
+    let v2im = [_mm256_setr_pd(v2[0].im, v2[0].im, v2[1].im, v2[1].im), _mm256_setr_pd(v2[2].im, v2[2].im, v2[3].im, v2[3].im)];
+    let coef = |k: usize| _mm256_setr_pd(SMALL_COEF[k], 0.0, SMALL_COEF[k], 0.0);
+    let mut e = [coef(SMALL_TERMS - 2); 2];
+    let mut o = [coef(SMALL_TERMS - 1); 2];
+    let mut k = SMALL_TERMS - 2;
+    while k >= 2 {
+        k -= 2;
+        let (ce, co) = (coef(k), coef(k + 1));
+        e[0] = mul_add_pair(e[0], v2re[0], v2im[0], ce);
+        e[1] = mul_add_pair(e[1], v2re[1], v2im[1], ce);
+        o[0] = mul_add_pair(o[0], v2re[0], v2im[0], co);
+        o[1] = mul_add_pair(o[1], v2re[1], v2im[1], co);
+    }
+    let vre = [_mm256_setr_pd(v[0].re, v[0].re, v[1].re, v[1].re), _mm256_setr_pd(v[2].re, v[2].re, v[3].re, v[3].re)];
+    let vim = [_mm256_setr_pd(v[0].im, v[0].im, v[1].im, v[1].im), _mm256_setr_pd(v[2].im, v[2].im, v[3].im, v[3].im)];
+    let r = [mul_add_pair(o[0], vre[0], vim[0], e[0]), mul_add_pair(o[1], vre[1], vim[1], e[1])];
+    let mut out = [C64::new(0.0, 0.0); 4];
+    _mm256_storeu_pd(out.as_mut_ptr() as *mut f64, r[0]);
+    _mm256_storeu_pd(out.as_mut_ptr().add(2) as *mut f64, r[1]);
+    out
 }
 
 struct TableArg {
@@ -675,6 +731,12 @@ fn small_kernel<const FMA: bool>(t: &Table, u: C64, eu: C64, r2: f64) -> WaveKer
 /// sum_{k>=1} (-u)^k / (k k!) = u sum_k SMALL_COEF[k] u^k, as even + u odd (two short chains).
 #[inline(always)]
 fn small_series<const FMA: bool>(u: C64) -> C64 {
+    small_series_unscaled::<FMA>(u) * u
+}
+
+/// `small_series` without its final product by u.
+#[inline(always)]
+fn small_series_unscaled<const FMA: bool>(u: C64) -> C64 {
     let u2 = u * u;
     let mut e = C64::new(SMALL_COEF[SMALL_TERMS - 2], 0.0);
     let mut o = C64::new(SMALL_COEF[SMALL_TERMS - 1], 0.0);
@@ -684,7 +746,7 @@ fn small_series<const FMA: bool>(u: C64) -> C64 {
         e = mul_add::<FMA>(e, u2, C64::new(SMALL_COEF[k], 0.0));
         o = mul_add::<FMA>(o, u2, C64::new(SMALL_COEF[k + 1], 0.0));
     }
-    mul_add::<FMA>(o, u, e) * u
+    mul_add::<FMA>(o, u, e)
 }
 
 /// Table column of u = -xp + i y in the quarter plane (xp, y >= 0, not both 0).
@@ -740,22 +802,49 @@ fn prepare_known<const FMA: bool>(t: &Table, u: C64, eu: C64, lnm: C64, iq: usiz
         if xp == 0.0 && y == 0.0 {
             wave_kernel_exact(v)
         } else {
-            let core = -EULER_GAMMA - small_series::<FMA>(v);
-            WaveKernel { f: ev * (core - lnm), f0: ev * core - (ev - 1.0) * lnm }
+            return Prepared::Small(SmallArg { v, ev, lnm, flip });
         }
     } else {
-        let bits = r2.to_bits();
-        let bin = ((bits >> 52) & 0x7ff) as i64 - 1023;
-        let bin = bin * LOG_BINS as i64 + ((bits >> (52 - LOG_BITS)) & (LOG_BINS as u64 - 1)) as i64;
-        let ring = ((bin - t.bin0).max(0) as usize).min(t.rings - 1);
-        let iq = iq.min(TABLE_NQ - 1);
-        let [_, c0, s0] = t.cols[iq];
-        let r0 = t.ring_r[ring];
-        let d = v - C64::new(-r0 * c0, r0 * s0);
-        let shift = if iq >= TABLE_NQ / 2 { C64::new(0.0, std::f64::consts::PI) * ev } else { C64::new(0.0, 0.0) };
-        return Prepared::Table(TableArg { cell: ring * TABLE_NQ + iq, d, shift, lnm, flip });
+        return Prepared::Table(table_arg_known(t, v, ev, r2, lnm, iq, flip));
     };
     Prepared::Done(if flip { WaveKernel { f: k.f.conj(), f0: k.f0.conj() } } else { k })
+}
+
+/// The table cell and offset of a quarter-plane v with TABLE_R0^2 <= r2 = |v|^2 <= TABLE_R1^2.
+#[inline(always)]
+fn table_arg_known(t: &Table, v: C64, ev: C64, r2: f64, lnm: C64, iq: usize, flip: bool) -> TableArg {
+    let bits = r2.to_bits();
+    let bin = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    let bin = bin * LOG_BINS as i64 + ((bits >> (52 - LOG_BITS)) & (LOG_BINS as u64 - 1)) as i64;
+    let ring = ((bin - t.bin0).max(0) as usize).min(t.rings - 1);
+    let iq = iq.min(TABLE_NQ - 1);
+    let [_, c0, s0] = t.cols[iq];
+    let r0 = t.ring_r[ring];
+    let d = v - C64::new(-r0 * c0, r0 * s0);
+    let shift = if iq >= TABLE_NQ / 2 { C64::new(0.0, std::f64::consts::PI) * ev } else { C64::new(0.0, 0.0) };
+    TableArg { cell: ring * TABLE_NQ + iq, d, shift, lnm, flip }
+}
+
+/// Which path four arguments take together: 2 all in the table, 1 all small (not 0), 0 mixed
+/// or anything else (each by `prepare_known`).
+#[inline(always)]
+fn quad_regime(u: &[C64; 4], lnz: &[C64; 4]) -> u8 {
+    let mut table = true;
+    let mut small = true;
+    for k in 0..4 {
+        let (xp, y) = (-u[k].re, u[k].im.abs());
+        let r2 = xp * xp + y * y;
+        let ok = xp >= 0.0 && y >= 0.0 && lnz[k].re.is_finite() && lnz[k].im.is_finite();
+        table &= ok && r2 >= TABLE_R0 * TABLE_R0 && r2 <= TABLE_R1 * TABLE_R1;
+        small &= ok && r2 < TABLE_R0 * TABLE_R0 && r2 > 0.0;
+    }
+    if table {
+        2
+    } else if small {
+        1
+    } else {
+        0
+    }
 }
 
 /// `wave_kernel_pair_impl` given ln(-Z') and the column of each argument's Z (from
@@ -775,18 +864,49 @@ pub(crate) fn wave_kernel_quad_known_impl<const FMA: bool>(t: &Table, u: [C64; 4
     #[cfg(target_arch = "x86_64")]
     if FMA {
         // (no closures here: they would not inherit the caller's fma target feature)
-        let p = [
-            prepare_known::<FMA>(t, u[0], eu[0], C64::new(ln_nu + lnz[0].re, lnz[0].im), iq[0] as usize),
-            prepare_known::<FMA>(t, u[1], eu[1], C64::new(ln_nu + lnz[1].re, lnz[1].im), iq[1] as usize),
-            prepare_known::<FMA>(t, u[2], eu[2], C64::new(ln_nu + lnz[2].re, lnz[2].im), iq[2] as usize),
-            prepare_known::<FMA>(t, u[3], eu[3], C64::new(ln_nu + lnz[3].re, lnz[3].im), iq[3] as usize),
+        let regime = quad_regime(&u, &lnz);
+        let lnm = [
+            C64::new(ln_nu + lnz[0].re, lnz[0].im),
+            C64::new(ln_nu + lnz[1].re, lnz[1].im),
+            C64::new(ln_nu + lnz[2].re, lnz[2].im),
+            C64::new(ln_nu + lnz[3].re, lnz[3].im),
         ];
-        if let [Prepared::Table(a), Prepared::Table(b), Prepared::Table(c), Prepared::Table(d)] = &p {
+        let flip = [u[0].im < 0.0, u[1].im < 0.0, u[2].im < 0.0, u[3].im < 0.0];
+        let v = [
+            if flip[0] { u[0].conj() } else { C64::new(u[0].re, u[0].im.abs()) },
+            if flip[1] { u[1].conj() } else { C64::new(u[1].re, u[1].im.abs()) },
+            if flip[2] { u[2].conj() } else { C64::new(u[2].re, u[2].im.abs()) },
+            if flip[3] { u[3].conj() } else { C64::new(u[3].re, u[3].im.abs()) },
+        ];
+        let ev = [
+            if flip[0] { eu[0].conj() } else { eu[0] },
+            if flip[1] { eu[1].conj() } else { eu[1] },
+            if flip[2] { eu[2].conj() } else { eu[2] },
+            if flip[3] { eu[3].conj() } else { eu[3] },
+        ];
+        if regime == 2 {
+            let r2 = [v[0].norm_sqr(), v[1].norm_sqr(), v[2].norm_sqr(), v[3].norm_sqr()];
+            let a = table_arg_known(t, v[0], ev[0], r2[0], lnm[0], iq[0] as usize, flip[0]);
+            let b = table_arg_known(t, v[1], ev[1], r2[1], lnm[1], iq[1] as usize, flip[1]);
+            let c = table_arg_known(t, v[2], ev[2], r2[2], lnm[2], iq[2] as usize, flip[2]);
+            let d = table_arg_known(t, v[3], ev[3], r2[3], lnm[3], iq[3] as usize, flip[3]);
             let cells = [&t.cells[a.cell].df, &t.cells[b.cell].df, &t.cells[c.cell].df, &t.cells[d.cell].df];
             // SAFETY: FMA is true only in code compiled for (and run on) CPUs with avx and fma.
             let f = unsafe { poly_even_odd_quad_avx(cells, [a.d, b.d, c.d, d.d], [a.d * a.d, b.d * b.d, c.d * c.d, d.d * d.d]) };
             return [a.finish(f[0]), b.finish(f[1]), c.finish(f[2]), d.finish(f[3])];
         }
+        if regime == 1 {
+            // SAFETY: as above.
+            let s = unsafe { small_series_quad_avx(v, [v[0] * v[0], v[1] * v[1], v[2] * v[2], v[3] * v[3]]) };
+            let arg = |k: usize| SmallArg { v: v[k], ev: ev[k], lnm: lnm[k], flip: flip[k] };
+            return [arg(0).finish(s[0] * v[0]), arg(1).finish(s[1] * v[1]), arg(2).finish(s[2] * v[2]), arg(3).finish(s[3] * v[3])];
+        }
+        let p = [
+            prepare_known::<FMA>(t, u[0], eu[0], lnm[0], iq[0] as usize),
+            prepare_known::<FMA>(t, u[1], eu[1], lnm[1], iq[1] as usize),
+            prepare_known::<FMA>(t, u[2], eu[2], lnm[2], iq[2] as usize),
+            prepare_known::<FMA>(t, u[3], eu[3], lnm[3], iq[3] as usize),
+        ];
         let [pa, pb, pc, pd] = p;
         let first = resolve_pair::<FMA>(t, pa, pb);
         let second = resolve_pair::<FMA>(t, pc, pd);
