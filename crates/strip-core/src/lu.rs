@@ -1,9 +1,9 @@
-//! Dense complex LU with partial pivoting for the close-fit systems (m ~ 20-300 unknowns), in
+//! Dense complex LU with partial pivoting for the close-fit systems (m ~ 20-130 unknowns), in
 //! split storage (real and imaginary parts in separate column-major arrays), so that the
-//! rank-one updates of the elimination are plain vector loops of fused multiply-adds over a
-//! column. At these sizes this unblocked right-looking elimination beats the generic blocked
-//! path (faer's `partial_piv_lu`), see `SPLIT_LU_MAX`; the matrices stay in the first- and
-//! second-level caches.
+//! updates of the elimination are plain vector loops of fused multiply-adds down a column,
+//! two elimination steps a pass over the trailing columns. At these sizes this right-looking
+//! elimination beats the generic blocked path (faer's `partial_piv_lu`), see `SPLIT_LU_MAX`;
+//! the matrices stay in the first- and second-level caches.
 //!
 //! A zero or non-finite pivot is not an error here: the solution then comes out non-finite,
 //! and the solver reports the system as singular (`CloseFit::solve_assembled`).
@@ -13,8 +13,8 @@ use faer::Mat;
 use num_complex::Complex64 as C64;
 
 /// Up to this many unknowns `solve_dense` uses `Lu`; beyond, faer's blocked LU is faster
-/// (measured, CPU time of factor and solve with two right-hand sides: n = 42 17 us against
-/// faer's 24 us, n = 84 112 us against 135 us, n = 168 850 us against 570 us).
+/// (measured, CPU time of factor and solve with two right-hand sides: n = 42 18 us against
+/// faer's 27 us, n = 84 88 us against 138 us, n = 168 550 us against 360 us).
 pub(crate) const SPLIT_LU_MAX: usize = 128;
 
 /// Solve A X = B (A square, B with as many rows) by LU with partial pivoting: `Lu` for the
@@ -56,57 +56,68 @@ fn sub_scaled<const FMA: bool>(xr: &mut [f64], xi: &mut [f64], lr: &[f64], li: &
     }
 }
 
-/// `sub_scaled` on two columns at once (x -= l u, y -= l v) over whole groups of four rows
-/// (the padded columns of `Lu`: lengths that are multiples of 4), so that the multipliers are
-/// loaded once for two columns; in 256-bit registers where the CPU has avx2 and fma.
+/// Two elimination steps on two columns at once: x -= l u_0 then x -= m u_1, and y likewise
+/// with v_0, v_1 (l, m the multipliers of steps k and k + 1, split), over whole groups of four
+/// rows (the padded columns of `Lu`: lengths that are multiples of 4). Each element is loaded
+/// and stored once for the two steps; in 256-bit registers where the CPU has avx2 and fma.
 #[inline(always)]
-fn sub_scaled2<const FMA: bool>(x: [&mut [f64]; 2], y: [&mut [f64]; 2], lr: &[f64], li: &[f64], u: C64, v: C64) {
+fn sub_scaled_2x2<const FMA: bool>(x: [&mut [f64]; 2], y: [&mut [f64]; 2], l: [&[f64]; 2], m: [&[f64]; 2], u: [C64; 2], v: [C64; 2]) {
     let [xr, xi] = x;
     let [yr, yi] = y;
-    let len = xr.len().min(xi.len()).min(yr.len()).min(yi.len()).min(lr.len()).min(li.len()) & !3;
+    let len = xr.len().min(xi.len()).min(yr.len()).min(yi.len()).min(l[0].len()).min(l[1].len()).min(m[0].len()).min(m[1].len()) & !3;
     #[cfg(target_arch = "x86_64")]
     if FMA {
         // SAFETY: FMA is true only in code compiled for (and run on) CPUs with avx2 and fma;
         // every slice holds at least `len` elements.
-        unsafe { sub_scaled2_avx(len, [xr.as_mut_ptr(), xi.as_mut_ptr(), yr.as_mut_ptr(), yi.as_mut_ptr()], [lr.as_ptr(), li.as_ptr()], u, v) };
+        unsafe {
+            sub_scaled_2x2_avx(len, [xr.as_mut_ptr(), xi.as_mut_ptr(), yr.as_mut_ptr(), yi.as_mut_ptr()], [l[0].as_ptr(), l[1].as_ptr(), m[0].as_ptr(), m[1].as_ptr()], u, v)
+        };
         return;
     }
     for t in 0..len {
-        let (l, m) = (lr[t], li[t]);
-        if FMA {
-            xr[t] = (-l).mul_add(u.re, m.mul_add(u.im, xr[t]));
-            xi[t] = (-l).mul_add(u.im, (-m).mul_add(u.re, xi[t]));
-            yr[t] = (-l).mul_add(v.re, m.mul_add(v.im, yr[t]));
-            yi[t] = (-l).mul_add(v.im, (-m).mul_add(v.re, yi[t]));
-        } else {
-            xr[t] -= l * u.re - m * u.im;
-            xi[t] -= l * u.im + m * u.re;
-            yr[t] -= l * v.re - m * v.im;
-            yi[t] -= l * v.im + m * v.re;
+        for (mr, mi, w) in [(l[0][t], l[1][t], [u[0], v[0]]), (m[0][t], m[1][t], [u[1], v[1]])] {
+            if FMA {
+                xr[t] = (-mr).mul_add(w[0].re, mi.mul_add(w[0].im, xr[t]));
+                xi[t] = (-mr).mul_add(w[0].im, (-mi).mul_add(w[0].re, xi[t]));
+                yr[t] = (-mr).mul_add(w[1].re, mi.mul_add(w[1].im, yr[t]));
+                yi[t] = (-mr).mul_add(w[1].im, (-mi).mul_add(w[1].re, yi[t]));
+            } else {
+                xr[t] -= mr * w[0].re - mi * w[0].im;
+                xi[t] -= mr * w[0].im + mi * w[0].re;
+                yr[t] -= mr * w[1].re - mi * w[1].im;
+                yi[t] -= mr * w[1].im + mi * w[1].re;
+            }
         }
     }
 }
 
 /// # Safety
-/// avx2 and fma available; the four destinations and the two sources valid for `len`
+/// avx2 and fma available; the four destinations and the four sources valid for `len`
 /// (a multiple of 4) elements, the destinations distinct.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 #[inline]
-unsafe fn sub_scaled2_avx(len: usize, dst: [*mut f64; 4], src: [*const f64; 2], u: C64, v: C64) {
+unsafe fn sub_scaled_2x2_avx(len: usize, dst: [*mut f64; 4], src: [*const f64; 4], u: [C64; 2], v: [C64; 2]) {
     use std::arch::x86_64::*;
     let [xr, xi, yr, yi] = dst;
-    let [lr, li] = src;
-    let (ur, ui, vr, vi) = (_mm256_set1_pd(u.re), _mm256_set1_pd(u.im), _mm256_set1_pd(v.re), _mm256_set1_pd(v.im));
+    let [lr, li, mr, mi] = src;
+    let s = _mm256_set1_pd;
+    let (u0r, u0i, u1r, u1i) = (s(u[0].re), s(u[0].im), s(u[1].re), s(u[1].im));
+    let (v0r, v0i, v1r, v1i) = (s(v[0].re), s(v[0].im), s(v[1].re), s(v[1].im));
     let mut t = 0;
     while t < len {
-        let l = _mm256_loadu_pd(lr.add(t));
-        let m = _mm256_loadu_pd(li.add(t));
-        // re -= l u.re - m u.im, im -= l u.im + m u.re (the roundings of the scalar form)
-        _mm256_storeu_pd(xr.add(t), _mm256_fnmadd_pd(l, ur, _mm256_fmadd_pd(m, ui, _mm256_loadu_pd(xr.add(t)))));
-        _mm256_storeu_pd(xi.add(t), _mm256_fnmadd_pd(l, ui, _mm256_fnmadd_pd(m, ur, _mm256_loadu_pd(xi.add(t)))));
-        _mm256_storeu_pd(yr.add(t), _mm256_fnmadd_pd(l, vr, _mm256_fmadd_pd(m, vi, _mm256_loadu_pd(yr.add(t)))));
-        _mm256_storeu_pd(yi.add(t), _mm256_fnmadd_pd(l, vi, _mm256_fnmadd_pd(m, vr, _mm256_loadu_pd(yi.add(t)))));
+        let (l, li_) = (_mm256_loadu_pd(lr.add(t)), _mm256_loadu_pd(li.add(t)));
+        let (m, mi_) = (_mm256_loadu_pd(mr.add(t)), _mm256_loadu_pd(mi.add(t)));
+        // re -= l u.re - l' u.im, im -= l u.im + l' u.re, step k then step k + 1 (the roundings
+        // of the scalar form)
+        let a = _mm256_fnmadd_pd(l, u0r, _mm256_fmadd_pd(li_, u0i, _mm256_loadu_pd(xr.add(t))));
+        _mm256_storeu_pd(xr.add(t), _mm256_fnmadd_pd(m, u1r, _mm256_fmadd_pd(mi_, u1i, a)));
+        let a = _mm256_fnmadd_pd(l, u0i, _mm256_fnmadd_pd(li_, u0r, _mm256_loadu_pd(xi.add(t))));
+        _mm256_storeu_pd(xi.add(t), _mm256_fnmadd_pd(m, u1i, _mm256_fnmadd_pd(mi_, u1r, a)));
+        let a = _mm256_fnmadd_pd(l, v0r, _mm256_fmadd_pd(li_, v0i, _mm256_loadu_pd(yr.add(t))));
+        _mm256_storeu_pd(yr.add(t), _mm256_fnmadd_pd(m, v1r, _mm256_fmadd_pd(mi_, v1i, a)));
+        let a = _mm256_fnmadd_pd(l, v0i, _mm256_fnmadd_pd(li_, v0r, _mm256_loadu_pd(yi.add(t))));
+        _mm256_storeu_pd(yi.add(t), _mm256_fnmadd_pd(m, v1i, _mm256_fnmadd_pd(mi_, v1r, a)));
         t += 4;
     }
 }
@@ -144,58 +155,88 @@ impl Lu {
                 im[j * ld + i] = v.im;
             }
         }
-        let mut swaps = vec![0; n];
-        let mut inv_diag = vec![C64::new(0.0, 0.0); n];
-        // the multipliers of the current step, zero outside rows k+1..n
-        let mut lr = vec![0.0; ld];
-        let mut li = vec![0.0; ld];
-        for k in 0..n {
-            let col = k * ld;
-            // pivot: the largest |a_ik|^2 on and below the diagonal (a NaN never wins)
-            let mut p = k;
-            let mut best = -1.0;
-            for i in k..n {
-                let v = re[col + i] * re[col + i] + im[col + i] * im[col + i];
-                if v > best {
-                    best = v;
-                    p = i;
-                }
-            }
-            swaps[k] = p;
-            if p != k {
-                for j in 0..n {
-                    re.swap(j * ld + k, j * ld + p);
-                    im.swap(j * ld + k, j * ld + p);
-                }
-            }
-            let inv = C64::new(1.0, 0.0) / C64::new(re[col + k], im[col + k]);
-            inv_diag[k] = inv;
-            // the update runs over the rows from the aligned start s <= k + 1 (the multipliers
-            // of rows s..=k are 0: those rows are unchanged)
-            let s = (k + 1) & !3;
-            lr[s..=k.min(ld - 1)].iter_mut().for_each(|v| *v = 0.0);
-            li[s..=k.min(ld - 1)].iter_mut().for_each(|v| *v = 0.0);
-            for i in k + 1..n {
-                let l = C64::new(re[col + i], im[col + i]) * inv;
-                re[col + i] = l.re;
-                im[col + i] = l.im;
-                lr[i] = l.re;
-                li[i] = l.im;
-            }
-            let mut j = k + 1;
+        let mut lu = Lu { n, ld, re, im, swaps: vec![0; n], inv_diag: vec![C64::new(0.0, 0.0); n] };
+        // the multipliers of steps k and k + 1, zero outside their rows
+        let mut l = [vec![0.0; ld], vec![0.0; ld]];
+        let mut m = [vec![0.0; ld], vec![0.0; ld]];
+        let mut k = 0;
+        while k + 1 < n {
+            // step k on its own column, then on column k + 1, then step k + 1 there
+            lu.pivot_and_scale(k, &mut l);
+            let c1 = (k + 1) * ld;
+            let u = C64::new(lu.re[c1 + k], lu.im[c1 + k]);
+            sub_scaled::<FMA>(&mut lu.re[c1 + k + 1..c1 + n], &mut lu.im[c1 + k + 1..c1 + n], &l[0][k + 1..n], &l[1][k + 1..n], u);
+            let p = lu.pivot_and_scale(k + 1, &mut m);
+            // the row exchange of step k + 1 applies to step k's multipliers too
+            l[0].swap(k + 1, p);
+            l[1].swap(k + 1, p);
+            // step k on row k + 1 of the trailing columns is done first (it gives their u_1);
+            // the two-step pass then starts below it
+            let lk1 = [l[0][k + 1], l[1][k + 1]];
+            l[0][k + 1] = 0.0;
+            l[1][k + 1] = 0.0;
+            let s = (k + 2) & !3;
+            let mut j = k + 2;
             while j < n {
                 // columns j and j + 1 (the spare column, or a padding one, when j + 1 = n: its
                 // u = 0 leaves it unchanged)
-                let (cr, ci) = (&mut re[j * ld..(j + 2) * ld], &mut im[j * ld..(j + 2) * ld]);
-                let u = C64::new(cr[k], ci[k]);
-                let v = C64::new(cr[ld + k], ci[ld + k]);
+                let mut u = [C64::new(0.0, 0.0); 2];
+                let mut v = [C64::new(0.0, 0.0); 2];
+                for (c, w) in [(j, &mut u), (j + 1, &mut v)] {
+                    let cj = c * ld;
+                    w[0] = C64::new(lu.re[cj + k], lu.im[cj + k]);
+                    sub_scaled::<FMA>(&mut lu.re[cj + k + 1..cj + k + 2], &mut lu.im[cj + k + 1..cj + k + 2], &lk1[..1], &lk1[1..], w[0]);
+                    w[1] = C64::new(lu.re[cj + k + 1], lu.im[cj + k + 1]);
+                }
+                let (cr, ci) = (&mut lu.re[j * ld..(j + 2) * ld], &mut lu.im[j * ld..(j + 2) * ld]);
                 let (xr, yr) = cr.split_at_mut(ld);
                 let (xi, yi) = ci.split_at_mut(ld);
-                sub_scaled2::<FMA>([&mut xr[s..], &mut xi[s..]], [&mut yr[s..], &mut yi[s..]], &lr[s..], &li[s..], u, v);
+                sub_scaled_2x2::<FMA>([&mut xr[s..], &mut xi[s..]], [&mut yr[s..], &mut yi[s..]], [&l[0][s..], &l[1][s..]], [&m[0][s..], &m[1][s..]], u, v);
                 j += 2;
             }
+            k += 2;
         }
-        Lu { n, ld, re, im, swaps, inv_diag }
+        if k < n {
+            lu.pivot_and_scale(k, &mut l);
+        }
+        lu
+    }
+
+    /// Step k's pivot (the largest |a_ik|^2 on and below the diagonal; a NaN never wins), its
+    /// row exchange, 1 / u_kk and the multipliers, stored in L and copied to `buf` (zero in
+    /// every other row); returns the pivot row.
+    fn pivot_and_scale(&mut self, k: usize, buf: &mut [Vec<f64>; 2]) -> usize {
+        let (n, ld) = (self.n, self.ld);
+        let col = k * ld;
+        let (re, im) = (&mut self.re, &mut self.im);
+        let mut p = k;
+        let mut best = -1.0;
+        for i in k..n {
+            let v = re[col + i] * re[col + i] + im[col + i] * im[col + i];
+            if v > best {
+                best = v;
+                p = i;
+            }
+        }
+        self.swaps[k] = p;
+        if p != k {
+            for j in 0..n {
+                re.swap(j * ld + k, j * ld + p);
+                im.swap(j * ld + k, j * ld + p);
+            }
+        }
+        let inv = C64::new(1.0, 0.0) / C64::new(re[col + k], im[col + k]);
+        self.inv_diag[k] = inv;
+        buf[0].iter_mut().for_each(|v| *v = 0.0);
+        buf[1].iter_mut().for_each(|v| *v = 0.0);
+        for i in k + 1..n {
+            let l = C64::new(re[col + i], im[col + i]) * inv;
+            re[col + i] = l.re;
+            im[col + i] = l.im;
+            buf[0][i] = l.re;
+            buf[1][i] = l.im;
+        }
+        p
     }
 
     /// Solve A X = B for the columns of B (B with n rows).
