@@ -137,3 +137,14 @@ def test_exact_path_answers_the_catamarans_piston_resonance_and_names_its_statio
     assert np.all(np.isfinite(ds.rao.values))
     flagged = set(zip(ds.attrs["unresolved_station"].tolist(), ds.attrs["unresolved_omega_e"].tolist()))
     assert {(14, 2.5), (26, 2.5)} <= flagged and len(flagged) == ds.attrs["unresolved_sections"]
+
+
+def test_single_section_api_flags_and_warns_too():
+    sec = _sections("catamaran")[14]
+    with pytest.warns(ResolutionWarning, match=r"^section: omega_e = 2\.5 rad/s"):
+        rad = st.radiation(sec, [2.0, 2.5])
+    assert rad.resolved.values.tolist() == [True, False]
+    assert np.all(rad.energy_mismatch.values <= TOLERANCE) and rad.panel_disagreement.values[1] > 0.05
+    with pytest.warns(ResolutionWarning, match=r"^section: omega_e = 2\.5 rad/s"):
+        dif = st.diffraction(sec, [2.5], 2.5**2 / G, 90.0)
+    assert dif.resolved.values.tolist() == [False] and np.all(np.isfinite(dif.diffraction_force.values))

@@ -58,8 +58,7 @@ from striptheory import _core
 from striptheory.errors import InputError
 from striptheory.geometry.curves import polyline_length
 from striptheory.geometry.section import Section
-from striptheory.hydro.section import DEFAULT_BODY_PANELS
-from striptheory.hydro.stations import warn_unresolved
+from striptheory.hydro.section import DEFAULT_BODY_PANELS, warn_unresolved
 
 #: Top of the resolved range in omega_e^2 B / (2 g) (it may end lower where the panels resolve less).
 NU_HALF_BEAM_TOP = 9.0

@@ -15,14 +15,16 @@ damping): raise ``panels`` so that the panel length stays below about a sixth of
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import xarray as xr
 
 from striptheory import _core
-from striptheory.errors import InputError
+from striptheory.errors import InputError, ResolutionWarning
 from striptheory.geometry.section import Section
 
-__all__ = ["DOFS", "DEFAULT_BODY_PANELS", "radiation", "diffraction"]
+__all__ = ["DOFS", "DEFAULT_BODY_PANELS", "radiation", "diffraction", "warn_unresolved"]
 
 DOFS = ("sway", "heave", "roll")
 DEFAULT_BODY_PANELS = int(_core.DEFAULT_BODY_PANELS)
@@ -71,12 +73,44 @@ def _attrs(rho: float, g: float, **extra) -> dict:
     return a
 
 
+def warn_unresolved(station: int | None, omega, energy_mismatch, panel_disagreement, body_panels, *,
+                    stacklevel=3) -> None:
+    """One ResolutionWarning for a station's flagged frequencies (the core's ``resolved`` False):
+    a twin hull's frequency that no extrapolated panelling resolves (a gap resonance narrower than
+    the panels resolve, whose frequency moves with the panel count; or waves short for the panels
+    allowed), answered by the finest N-panel solution that balances its energy or with the
+    far-field damping. ``station`` None: a single section (``radiation``, ``diffraction``)."""
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    if omega.size == 0:
+        return
+    distinct = np.unique(omega)          # sorted; a call may solve a frequency for several wave sets
+    shown = ", ".join(f"{w:.4g}" for w in distinct[:8]) + (f", ... ({distinct.size} in all)" if distinct.size > 8 else "")
+    where = "section" if station is None else f"station {station}"
+    warnings.warn(
+        f"{where}: omega_e = {shown} rad/s: the twin hull's radiation is not resolved by the panels (a gap "
+        "resonance whose frequency moves with the panel count, or waves short for the panels): N vs N/2 added mass "
+        f"differ by up to {np.max(panel_disagreement):.1%}, the near-field damping and the far-field energy flux by up "
+        f"to {np.max(energy_mismatch):.1%}, at up to {int(np.max(body_panels))} panels; answered with energy-conserving "
+        "damping (the N-panel solution's, or the far-field one) and flagged resolved = False", ResolutionWarning,
+        stacklevel=stacklevel)
+
+
 def _solve(section: Section, omega, k, heading_rad, rho, g, panels, remove_irregular, richardson):
     if not isinstance(section, Section):
         raise InputError(f"expected a striptheory Section, got {type(section).__name__}")
-    return _core.solve_sections(
+    r = _core.solve_sections(
         [list(section.contours)], omega, k, heading_rad, rho, g, panels, bool(remove_irregular), bool(richardson), True
     )
+    bad = ~r["resolved"][0]
+    warn_unresolved(None, omega[bad], r["energy_mismatch"][0, bad], r["panel_disagreement"][0, bad],
+                    r["body_panels"][0, bad], stacklevel=4)
+    return r
+
+
+def _flags(r, s) -> dict:
+    """The core's per-frequency flags of station s as (omega,) dataset variables."""
+    return {"resolved": (("omega",), r["resolved"][s]), "energy_mismatch": (("omega",), r["energy_mismatch"][s]),
+            "panel_disagreement": (("omega",), r["panel_disagreement"][s])}
 
 
 def radiation(section: Section, omega, rho: float = 1025.0, g: float = 9.81, *, panels: int | None = None,
@@ -90,7 +124,10 @@ def radiation(section: Section, omega, rho: float = 1025.0, g: float = 9.81, *, 
     (radiated wave amplitude per unit motion, port = +y and starboard = -y far field, complex,
     elevation zeta = -(i omega/g) phi), source_strength (per port panel, body then lid, of the
     N-panel solution). `panels` sets N (body panels, port side); `richardson=False` solves with N
-    only; `remove_irregular=False` drops the irregular-frequency lid.
+    only; `remove_irregular=False` drops the irregular-frequency lid. Per omega, as in
+    striptheory.hydro.stations.solve_sections: resolved (False where a twin hull's frequency is not
+    resolved by the panels: answered with energy-conserving damping, with a ResolutionWarning),
+    energy_mismatch and panel_disagreement.
     """
     w = _frequencies(omega)
     rho = _check_positive("rho", rho)
@@ -112,6 +149,7 @@ def _radiation_dataset(r, s, w, rho, g, panels, remove_irregular, richardson) ->
             "waterline_potential": (("omega", "radiating_dof", "waterline_point"), r["waterline_potential"][s][..., valid]),
             "far_field_amplitude": (("omega", "radiating_dof", "side"), r["far_field_amplitude"][s]),
             "source_strength": (("omega", "radiating_dof", "panel"), r["source_strength"][s]),
+            **_flags(r, s),
         },
         coords={
             "omega": w,
@@ -174,7 +212,8 @@ def diffraction(section: Section, omega, wave_number, heading, rho: float = 1025
     Returns dims (omega, wave, influenced_dof, waterline_point): froude_krylov_force (from the
     incident pressure rho g e^{kz} e^{-iky sin mu}), diffraction_force (direct solution),
     diffraction_force_haskind (from the radiation potentials by Green's second identity),
-    diffraction_potential and diffracted_elevation (-(i omega/g) phi_D) at the waterline points.
+    diffraction_potential and diffracted_elevation (-(i omega/g) phi_D) at the waterline points;
+    per omega the flags resolved, energy_mismatch, panel_disagreement (as ``radiation``).
     """
     w = _frequencies(omega)
     rho = _check_positive("rho", rho)
@@ -198,6 +237,7 @@ def _diffraction_dataset(r, s, w, k, h, rho, g) -> xr.Dataset:
             "diffracted_elevation": (("omega", "wave", "waterline_point"), -1j * w[:, None, None] / g * phi),
             "source_strength_port": (("omega", "wave", "panel"), r["diffraction_source_port"][s]),
             "source_strength_starboard": (("omega", "wave", "panel"), r["diffraction_source_starboard"][s]),
+            **_flags(r, s),
         },
         coords={
             "omega": w,

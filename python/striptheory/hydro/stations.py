@@ -7,14 +7,13 @@ station is returned as exactly zero and ``zero_breadth`` is True for it.
 
 from __future__ import annotations
 
-import warnings
 from collections.abc import Callable, Sequence
 
 import numpy as np
 import xarray as xr
 
 from striptheory import _core
-from striptheory.errors import InputError, ResolutionWarning
+from striptheory.errors import InputError
 from striptheory.geometry.curves import polyline_length
 from striptheory.geometry.section import Section
 from striptheory.hydro.section import (
@@ -25,9 +24,10 @@ from striptheory.hydro.section import (
     _frequencies,
     _panels_arg,
     _waves,
+    warn_unresolved,
 )
 
-__all__ = ["ZERO_BREADTH", "section_solver_from_core", "solve_sections", "warn_unresolved"]
+__all__ = ["ZERO_BREADTH", "section_solver_from_core", "solve_sections"]
 
 #: Marker for a station without immersed breadth (its results are zeros).
 ZERO_BREADTH = None
@@ -69,26 +69,6 @@ def _empty_results(part: dict, n_stations: int, n_freq: int, n_wl: int) -> dict:
             shape[-1] = n_wl
         r[name] = np.zeros(shape, dtype=part[name].dtype)
     return r
-
-
-def warn_unresolved(station: int, omega, energy_mismatch, panel_disagreement, body_panels, *, stacklevel=3) -> None:
-    """One ResolutionWarning for a station's flagged frequencies (the core's ``resolved`` False):
-    a twin hull's frequency that no extrapolated panelling resolves (a gap resonance narrower than
-    the panels resolve, whose frequency moves with the panel count; or waves short for the panels
-    allowed), answered by the finest N-panel solution that balances its energy or with the
-    far-field damping."""
-    omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    if omega.size == 0:
-        return
-    distinct = np.unique(omega)          # sorted; a call may solve a frequency for several wave sets
-    shown = ", ".join(f"{w:.4g}" for w in distinct[:8]) + (f", ... ({distinct.size} in all)" if distinct.size > 8 else "")
-    warnings.warn(
-        f"station {station}: omega_e = {shown} rad/s: the twin hull's radiation is not resolved by the panels (a gap "
-        "resonance whose frequency moves with the panel count, or waves short for the panels): N vs N/2 added mass "
-        f"differ by up to {np.max(panel_disagreement):.1%}, the near-field damping and the far-field energy flux by up "
-        f"to {np.max(energy_mismatch):.1%}, at up to {int(np.max(body_panels))} panels; answered with energy-conserving "
-        "damping (the N-panel solution's, or the far-field one) and flagged resolved = False", ResolutionWarning,
-        stacklevel=stacklevel)
 
 
 def _store_station(r: dict, part: dict, station: int, idx: np.ndarray) -> None:
