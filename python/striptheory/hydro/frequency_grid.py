@@ -421,6 +421,9 @@ class FrequencyGrids:
             return np.zeros(0)
         intervals = np.unique(np.concatenate([bad - 1, bad]))
         intervals = intervals[(intervals >= 0) & (intervals < x.size - 1)]
+        # beside a node the core could not resolve (a gap resonance whose frequency moves with the
+        # panel count) halving converges on nothing: those intervals are not refined
+        intervals = intervals[grid.resolved[intervals] & grid.resolved[intervals + 1]]
         return np.sqrt(np.exp(0.5 * (x[intervals] + x[intervals + 1])))
 
     # -- the section solver for solve_motions -------------------------------------------------
