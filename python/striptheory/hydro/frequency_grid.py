@@ -60,8 +60,7 @@ from striptheory import _core
 from striptheory.errors import InputError
 from striptheory.geometry.curves import polyline_length
 from striptheory.geometry.section import Section, identical_sections
-from striptheory.hydro.section import DEFAULT_BODY_PANELS
-from striptheory.hydro.stations import warn_unresolved
+from striptheory.hydro.section import DEFAULT_BODY_PANELS, warn_unresolved
 
 #: Top of the resolved range in omega_e^2 B / (2 g) (it may end lower where the panels resolve less).
 NU_HALF_BEAM_TOP = 9.0
@@ -442,6 +441,9 @@ class FrequencyGrids:
             return np.zeros(0)
         intervals = np.unique(np.concatenate([bad - 1, bad]))
         intervals = intervals[(intervals >= 0) & (intervals < x.size - 1)]
+        # beside a node the core could not resolve (a gap resonance whose frequency moves with the
+        # panel count) halving converges on nothing: those intervals are not refined
+        intervals = intervals[grid.resolved[intervals] & grid.resolved[intervals + 1]]
         return np.sqrt(np.exp(0.5 * (x[intervals] + x[intervals + 1])))
 
     # -- the section solver for solve_motions -------------------------------------------------
