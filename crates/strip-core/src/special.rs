@@ -782,7 +782,12 @@ pub(crate) fn minus_log_and_column(z: C64) -> (C64, u8) {
     if !(xp >= 0.0 && y >= 0.0) || (xp == 0.0 && y == 0.0) {
         return (C64::new(f64::NAN, f64::NAN), 0);
     }
-    (C64::new(0.5 * (xp * xp + y * y).ln(), -y.atan2(xp)), column(xp, y) as u8)
+    // the inline logarithm and arctangent of the per-frequency path (`small_kernel`): a few
+    // times cheaper than libm's, which made these once-per-panelling logarithms a quarter of
+    // the standard case's core time (solvers serve only 7-12 frequencies a call there)
+    let r2 = xp * xp + y * y;
+    let lr = if r2 >= f64::MIN_POSITIVE { 0.5 * log_bins::<false>(r2).1 } else { 0.5 * r2.ln() };
+    (C64::new(lr, minus_arg::<false>(table(), xp, y)), column(xp, y) as u8)
 }
 
 /// `prepare` with ln(-v) (v the quarter-plane argument) and the column given.
