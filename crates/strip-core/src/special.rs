@@ -337,11 +337,13 @@ fn poly_even_odd_pair<const FMA: bool>(c: [&[C64; TAYLOR_TERMS]; 2], d: [C64; 2]
     poly_even_odd_pair_scalar::<FMA>(c, d, d2)
 }
 
+/// The highest even and odd powers of the Taylor cells (`poly_even_odd`'s two chains).
+const TAYLOR_LAST_EVEN: usize = if TAYLOR_TERMS % 2 == 1 { TAYLOR_TERMS - 1 } else { TAYLOR_TERMS - 2 };
+const TAYLOR_LAST_ODD: usize = if TAYLOR_TERMS % 2 == 0 { TAYLOR_TERMS - 1 } else { TAYLOR_TERMS - 2 };
+
 #[inline(always)]
 fn poly_even_odd_pair_scalar<const FMA: bool>(c: [&[C64; TAYLOR_TERMS]; 2], d: [C64; 2], d2: [C64; 2]) -> [C64; 2] {
-    let n = TAYLOR_TERMS;
-    let last_even = if n % 2 == 1 { n - 1 } else { n - 2 };
-    let last_odd = if n % 2 == 0 { n - 1 } else { n - 2 };
+    let (last_even, last_odd) = (TAYLOR_LAST_EVEN, TAYLOR_LAST_ODD);
     let mut e = [c[0][last_even], c[1][last_even]];
     let mut o = [c[0][last_odd], c[1][last_odd]];
     let mut k = last_even;
@@ -367,6 +369,15 @@ unsafe fn load_pair(a: &C64, b: &C64) -> std::arch::x86_64::__m256d {
     _mm256_loadu2_m128d(b as *const C64 as *const f64, a as *const C64 as *const f64)
 }
 
+/// ([a.re, a.re, b.re, b.re], [a.im, a.im, b.im, b.im]): the multipliers of `mul_add_pair`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+#[inline]
+unsafe fn split_pair(a: C64, b: C64) -> (std::arch::x86_64::__m256d, std::arch::x86_64::__m256d) {
+    use std::arch::x86_64::*;
+    (_mm256_setr_pd(a.re, a.re, b.re, b.re), _mm256_setr_pd(a.im, a.im, b.im, b.im))
+}
+
 /// p d + c lane-pairwise for two complex numbers per register, with dre = [d.re, d.re, ..] and
 /// dim = [d.im, d.im, ..]: re = p.re d.re - (p.im d.im - c.re), im = p.im d.re + (p.re d.im + c.im),
 /// the roundings of the scalar `mul_add::<true>`.
@@ -385,11 +396,8 @@ unsafe fn mul_add_pair(p: std::arch::x86_64::__m256d, dre: std::arch::x86_64::__
 #[inline]
 unsafe fn poly_even_odd_pair_avx(c: [&[C64; TAYLOR_TERMS]; 2], d: [C64; 2], d2: [C64; 2]) -> [C64; 2] {
     use std::arch::x86_64::*;
-    let n = TAYLOR_TERMS;
-    let last_even = if n % 2 == 1 { n - 1 } else { n - 2 };
-    let last_odd = if n % 2 == 0 { n - 1 } else { n - 2 };
-    let d2re = _mm256_setr_pd(d2[0].re, d2[0].re, d2[1].re, d2[1].re);
-    let d2im = _mm256_setr_pd(d2[0].im, d2[0].im, d2[1].im, d2[1].im);
+    let (last_even, last_odd) = (TAYLOR_LAST_EVEN, TAYLOR_LAST_ODD);
+    let (d2re, d2im) = split_pair(d2[0], d2[1]);
     let mut e = load_pair(&c[0][last_even], &c[1][last_even]);
     let mut o = load_pair(&c[0][last_odd], &c[1][last_odd]);
     let mut k = last_even;
@@ -402,8 +410,7 @@ unsafe fn poly_even_odd_pair_avx(c: [&[C64; TAYLOR_TERMS]; 2], d: [C64; 2], d2: 
         k -= 2;
         o = mul_add_pair(o, d2re, d2im, load_pair(&c[0][k], &c[1][k]));
     }
-    let dre = _mm256_setr_pd(d[0].re, d[0].re, d[1].re, d[1].re);
-    let dim = _mm256_setr_pd(d[0].im, d[0].im, d[1].im, d[1].im);
+    let (dre, dim) = split_pair(d[0], d[1]);
     let r = mul_add_pair(o, dre, dim, e);
     let mut out = [C64::new(0.0, 0.0); 2];
     _mm256_storeu_pd(out.as_mut_ptr() as *mut f64, r);
@@ -417,11 +424,9 @@ unsafe fn poly_even_odd_pair_avx(c: [&[C64; TAYLOR_TERMS]; 2], d: [C64; 2], d2: 
 #[inline]
 unsafe fn poly_even_odd_quad_avx(c: [&[C64; TAYLOR_TERMS]; 4], d: [C64; 4], d2: [C64; 4]) -> [C64; 4] {
     use std::arch::x86_64::*;
-    let n = TAYLOR_TERMS;
-    let last_even = if n % 2 == 1 { n - 1 } else { n - 2 };
-    let last_odd = if n % 2 == 0 { n - 1 } else { n - 2 };
-    let d2re = [_mm256_setr_pd(d2[0].re, d2[0].re, d2[1].re, d2[1].re), _mm256_setr_pd(d2[2].re, d2[2].re, d2[3].re, d2[3].re)];
-    let d2im = [_mm256_setr_pd(d2[0].im, d2[0].im, d2[1].im, d2[1].im), _mm256_setr_pd(d2[2].im, d2[2].im, d2[3].im, d2[3].im)];
+    let (last_even, last_odd) = (TAYLOR_LAST_EVEN, TAYLOR_LAST_ODD);
+    let (lo, hi) = (split_pair(d2[0], d2[1]), split_pair(d2[2], d2[3]));
+    let (d2re, d2im) = ([lo.0, hi.0], [lo.1, hi.1]);
     let mut e = [load_pair(&c[0][last_even], &c[1][last_even]), load_pair(&c[2][last_even], &c[3][last_even])];
     let mut o = [load_pair(&c[0][last_odd], &c[1][last_odd]), load_pair(&c[2][last_odd], &c[3][last_odd])];
     let mut k = last_even;
@@ -436,8 +441,8 @@ unsafe fn poly_even_odd_quad_avx(c: [&[C64; TAYLOR_TERMS]; 4], d: [C64; 4], d2: 
         o[0] = mul_add_pair(o[0], d2re[0], d2im[0], load_pair(&c[0][k], &c[1][k]));
         o[1] = mul_add_pair(o[1], d2re[1], d2im[1], load_pair(&c[2][k], &c[3][k]));
     }
-    let dre = [_mm256_setr_pd(d[0].re, d[0].re, d[1].re, d[1].re), _mm256_setr_pd(d[2].re, d[2].re, d[3].re, d[3].re)];
-    let dim = [_mm256_setr_pd(d[0].im, d[0].im, d[1].im, d[1].im), _mm256_setr_pd(d[2].im, d[2].im, d[3].im, d[3].im)];
+    let (lo, hi) = (split_pair(d[0], d[1]), split_pair(d[2], d[3]));
+    let (dre, dim) = ([lo.0, hi.0], [lo.1, hi.1]);
     let r = [mul_add_pair(o[0], dre[0], dim[0], e[0]), mul_add_pair(o[1], dre[1], dim[1], e[1])];
     let mut out = [C64::new(0.0, 0.0); 4];
     _mm256_storeu_pd(out.as_mut_ptr() as *mut f64, r[0]);
