@@ -1,10 +1,11 @@
-"""The core's radiation-grid entry, `striptheory._core.solve_radiation_grids`, through the binding.
+"""The core's radiation-grid entry, `striptheory._core.solve_radiation_grids`, through the binding,
+and its kept form `RadiationGridSolver` (sections prepared once, solved in steps).
 
 Radiation only, each station on its own frequency grid and panel count, with the Haskind
 quadrature (body potentials per unit velocity at panel midpoints, Richardson weights) and the
 infinite-frequency problem. Checked against the core's own diffraction path (`solve_sections`
 with incident waves: Haskind and Froude-Krylov forces), against rho pi R^2 / 2 for a half
-circle at infinite frequency, and serial against parallel (bitwise). Imports nothing of the
+circle at infinite frequency, serial against parallel and kept against fresh solvers (bitwise). Imports nothing of the
 package but its compiled core (the package itself is being reorganised).
 """
 
@@ -104,27 +105,49 @@ def test_infinite_frequency_added_mass_of_a_half_circle_is_half_a_circles():
     np.testing.assert_allclose(a_q, a, atol=1e-9 * a[1, 1])
 
 
+def same(x, y):
+    """x and y equal bit for bit: dicts, lists, arrays (dtype too) and scalars."""
+    if isinstance(x, dict):
+        assert x.keys() == y.keys()
+        for key in x:
+            same(x[key], y[key])
+    elif isinstance(x, list):
+        assert len(x) == len(y)
+        for u, v in zip(x, y):
+            same(u, v)
+    elif isinstance(x, np.ndarray):
+        assert x.dtype == y.dtype and np.array_equal(x, y)
+    else:
+        assert x == y
+
+
 def test_parallel_results_are_bitwise_identical_to_serial():
     sections = [semicircle(), box(2.0, 0.7), None, deep_superellipse()]
     om = [np.linspace(0.3, 3.0, 5), np.array([0.9, 2.2]), np.array([]), np.array([1.2, 4.678])]
     a = _core.solve_radiation_grids(sections, om, RHO, G, parallel=True)
     b = _core.solve_radiation_grids(sections, om, RHO, G, parallel=False)
-
-    def same(x, y):
-        if isinstance(x, dict):
-            assert x.keys() == y.keys()
-            for key in x:
-                same(x[key], y[key])
-        elif isinstance(x, list):
-            assert len(x) == len(y)
-            for u, v in zip(x, y):
-                same(u, v)
-        elif isinstance(x, np.ndarray):
-            assert x.dtype == y.dtype and np.array_equal(x, y)
-        else:
-            assert x == y
-
     same(a, b)
+
+
+def test_kept_solver_answers_each_call_as_a_fresh_solve_radiation_grids():
+    # the panellings (and the refined one the superellipse's 4.678 rad/s builds) are kept between
+    # calls: every call's results are those of a separate solve_radiation_grids call, and a
+    # station without frequencies in a call is None
+    sections = [semicircle(), box(2.0, 0.7), None, deep_superellipse()]
+    panels = [64, None, None, None]
+    kept = _core.RadiationGridSolver(sections, panels)
+    assert len(kept) == 4
+    calls = [[np.linspace(0.3, 3.0, 5), np.array([0.9, 2.2]), np.array([]), np.array([4.678])],
+             [np.array([]), np.array([1.3]), np.array([]), np.array([1.2, 4.678, 4.5])],
+             [np.array([0.4]), np.array([]), np.array([]), np.array([])]]
+    for om in calls:
+        fresh = _core.solve_radiation_grids(sections, om, RHO, G, panels)
+        got = kept.solve(om, RHO, G)
+        assert [g is None for g in got] == [o.size == 0 for o in om]
+        same([f for f, o in zip(fresh, om) if o.size], [g for g in got if g is not None])
+    with pytest.raises(Exception, match="one array per station") as err:
+        kept.solve(calls[0][:3], RHO, G)
+    assert type(err.value).__name__ == "InputError"
 
 
 def test_legacy_solve_sections_reports_panels_used_and_refines_only_in_the_validated_range():

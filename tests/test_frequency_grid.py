@@ -161,3 +161,24 @@ def test_reported_interpolation_error_bounds_the_actual_one_against_exact_solves
             scale = np.sqrt(np.outer(diag, diag))
             error = (np.abs(got - exact) / np.where(scale > 0, scale, 1.0))[inside].max()
             assert error <= estimate, f"station {s} {name}: {error:.2e} > estimate {estimate:.2e}"
+
+
+def test_limiting_added_mass_on_the_grids_kept_panellings_equals_fresh_solves():
+    # the zero-speed limits the grid path's solve reports come from the grids' kept panellings
+    # (FrequencyGrids.sectional_limits): bit for bit what separate solves of each station give, on
+    # a hull with identical sections (Wigley I) and one without (the S-175)
+    from striptheory.geometry.section import Section
+    from striptheory.hydro import motions
+    from striptheory.hydro.stations import sectional_limiting_added_mass
+
+    for name in ("wigley1", "s175"):
+        case = st.Case.read(f"hulls/{name}/case.toml")
+        stations = case.hull.underwater_sections(case.draught)
+        grids = fg.FrequencyGrids([Section(s.contours) if s.contours else None for s in stations], rho=RHO, g=G)
+        grids.sectional(motions.encounter_conditions([0.0, 6.0], [180.0, 60.0], np.linspace(0.3, 2.0, 12), g=G,
+                                                     length=case.hull.length))
+        low = 1e-3 * 0.05 * np.sqrt(G / case.hull.length)
+        inf, at_low = grids.sectional_limits(low)
+        inf_fresh, low_fresh = sectional_limiting_added_mass([s.contours for s in stations], rho=RHO, g=G,
+                                                             omega_low=low)
+        assert np.abs(inf).max() > 0 and np.array_equal(inf, inf_fresh) and np.array_equal(at_low, low_fresh)

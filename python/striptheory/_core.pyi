@@ -1,7 +1,7 @@
 # Type stub of the compiled core (crates/strip-py), checked against the built module by mypy's
 # stubtest (tests/test_typing.py). Arrays are numpy float64 (complex128 where stated); the
 # returned dicts' keys are documented in docs/architecture.md and the Python wrappers.
-from typing import Any, Sequence
+from typing import Any, Sequence, final
 
 import numpy as np
 from numpy.typing import NDArray
@@ -9,6 +9,7 @@ from numpy.typing import NDArray
 __all__ = [
     "DEFAULT_BODY_PANELS",
     "MAX_BODY_PANELS",
+    "RadiationGridSolver",
     "__version__",
     "bare_lu_seconds",
     "michell_wave_elevation",
@@ -47,6 +48,23 @@ def solve_radiation_grids(
     max_panels: int = ...,
     parallel: bool = True,
 ) -> list[dict[str, Any]]: ...
+# kept between calls: the sections' panellings (solve_radiation_grids in steps)
+@final
+class RadiationGridSolver:
+    def __new__(
+        cls,
+        sections: Sequence[_Contours | None],
+        panels: Sequence[int | None] | None = None,
+        remove_irregular: bool = True,
+        richardson: bool = True,
+        max_panels: int = ...,
+        parallel: bool = True,
+    ) -> RadiationGridSolver: ...
+    def solve(
+        self, omegas: Sequence[NDArray[np.float64]], rho: float, g: float, parallel: bool = True
+    ) -> list[dict[str, Any] | None]: ...
+    def __len__(self) -> int: ...
+
 def bare_lu_seconds(
     contours: _Contours,
     omegas: NDArray[np.float64],

@@ -319,32 +319,88 @@ fn solve_radiation_grids<'py>(
     max_panels: usize,
     parallel: bool,
 ) -> PyResult<Bound<'py, PyList>> {
-    let secs = read_sections(py, &sections)?;
-    let ns = secs.len();
-    if omegas.len() != ns {
-        return Err(input_error(py, format!("{} frequency arrays for {ns} stations: expected one array per station", omegas.len())));
+    if omegas.len() != sections.len() {
+        return Err(input_error(py, format!("{} frequency arrays for {} stations: expected one array per station", omegas.len(), sections.len())));
     }
-    let panels = panels.unwrap_or_else(|| vec![None; ns]);
-    if panels.len() != ns {
-        return Err(input_error(py, format!("{} panel counts for {ns} stations: expected one (or None) per station", panels.len())));
-    }
-    let om: Vec<Vec<f64>> = omegas.iter().map(|a| a.as_array().to_vec()).collect();
-    let opts: Vec<PanelOptions> =
-        panels.iter().map(|&n| PanelOptions { max_body_panels: max_panels, ..options(n, remove_irregular, richardson) }).collect();
-    let res = py.detach(|| -> Result<_, CoreError> {
-        let solvers = prepare_sections_with(&secs, &opts, parallel)?;
-        let out = solve_radiation_grid(&solvers, &om, rho, g, parallel)?;
-        Ok((solvers, out))
-    });
-    let (solvers, out) = res.map_err(|e| to_py_err(py, e))?;
-    let list = PyList::empty(py);
-    for (s, (solver, grid)) in solvers.iter().zip(&out).enumerate() {
-        match (solver, grid) {
-            (Some(solver), Some(grid)) => list.append(station_grid_dict(py, solver, grid, &om[s])?)?,
-            _ => list.append(py.None())?,
+    let solver = RadiationGridSolver::new(py, sections, panels, remove_irregular, richardson, max_panels, parallel)?;
+    solver.solve_grids(py, omegas, rho, g, parallel, false)
+}
+
+/// Sections prepared once for many radiation-grid solves: `solve_radiation_grids` in steps.
+///
+/// RadiationGridSolver(sections, panels=None, remove_irregular=True, richardson=True,
+/// max_panels=MAX_BODY_PANELS, parallel=True) validates and panels the sections (arguments as
+/// solve_radiation_grids) and computes their Rankine influence; ``solve(omegas, rho, g,
+/// parallel=True)`` then solves station s at ``omegas[s]`` and returns solve_radiation_grids'
+/// list, None for a station without frequencies in this call. The panellings, the refined ones
+/// built when an energy check fails and their infinite-frequency solutions are kept between
+/// calls: a frequency grid refined in rounds pays them once, and its results are the same as
+/// separate solve_radiation_grids calls give.
+#[pyclass(module = "striptheory._core", frozen)]
+struct RadiationGridSolver {
+    solvers: Vec<Option<SectionSolver>>,
+}
+
+impl RadiationGridSolver {
+    fn solve_grids<'py>(
+        &self,
+        py: Python<'py>,
+        omegas: Vec<PyReadonlyArray1<'py, f64>>,
+        rho: f64,
+        g: f64,
+        parallel: bool,
+        skip_empty: bool,
+    ) -> PyResult<Bound<'py, PyList>> {
+        let ns = self.solvers.len();
+        if omegas.len() != ns {
+            return Err(input_error(py, format!("{} frequency arrays for {ns} stations: expected one array per station", omegas.len())));
         }
+        let om: Vec<Vec<f64>> = omegas.iter().map(|a| a.as_array().to_vec()).collect();
+        let out = py.detach(|| solve_radiation_grid(&self.solvers, &om, rho, g, parallel)).map_err(|e| to_py_err(py, e))?;
+        let list = PyList::empty(py);
+        for (s, (solver, grid)) in self.solvers.iter().zip(&out).enumerate() {
+            match (solver, grid) {
+                (Some(solver), Some(grid)) if !(skip_empty && om[s].is_empty()) => list.append(station_grid_dict(py, solver, grid, &om[s])?)?,
+                _ => list.append(py.None())?,
+            }
+        }
+        Ok(list)
     }
-    Ok(list)
+}
+
+#[pymethods]
+impl RadiationGridSolver {
+    #[new]
+    #[pyo3(signature = (sections, panels=None, remove_irregular=true, richardson=true, max_panels=MAX_BODY_PANELS, parallel=true))]
+    fn new<'py>(
+        py: Python<'py>,
+        sections: Vec<Option<Vec<PyReadonlyArray2<'py, f64>>>>,
+        panels: Option<Vec<Option<usize>>>,
+        remove_irregular: bool,
+        richardson: bool,
+        max_panels: usize,
+        parallel: bool,
+    ) -> PyResult<Self> {
+        let secs = read_sections(py, &sections)?;
+        let ns = secs.len();
+        let panels = panels.unwrap_or_else(|| vec![None; ns]);
+        if panels.len() != ns {
+            return Err(input_error(py, format!("{} panel counts for {ns} stations: expected one (or None) per station", panels.len())));
+        }
+        let opts: Vec<PanelOptions> =
+            panels.iter().map(|&n| PanelOptions { max_body_panels: max_panels, ..options(n, remove_irregular, richardson) }).collect();
+        let solvers = py.detach(|| prepare_sections_with(&secs, &opts, parallel)).map_err(|e| to_py_err(py, e))?;
+        Ok(RadiationGridSolver { solvers })
+    }
+
+    #[pyo3(signature = (omegas, rho, g, parallel=true))]
+    fn solve<'py>(&self, py: Python<'py>, omegas: Vec<PyReadonlyArray1<'py, f64>>, rho: f64, g: f64, parallel: bool) -> PyResult<Bound<'py, PyList>> {
+        self.solve_grids(py, omegas, rho, g, parallel, true)
+    }
+
+    fn __len__(&self) -> usize {
+        self.solvers.len()
+    }
 }
 
 /// (3, 3) [influenced][radiating] of the core -> array [radiating, influenced].
@@ -574,6 +630,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("MAX_BODY_PANELS", MAX_BODY_PANELS)?;
     m.add_function(wrap_pyfunction!(solve_sections, m)?)?;
     m.add_function(wrap_pyfunction!(solve_radiation_grids, m)?)?;
+    m.add_class::<RadiationGridSolver>()?;
     m.add_function(wrap_pyfunction!(bare_lu_seconds, m)?)?;
     m.add_function(wrap_pyfunction!(section_panels, m)?)?;
     m.add_function(wrap_pyfunction!(michell_wave_elevation, m)?)?;

@@ -387,6 +387,10 @@ class FrequencyGrids:
                     break
                 x_lo, panels = x_hi, 2 * panels
             self.stations.append(bands)
+        # the bands' panellings and Rankine influence once for every refinement round
+        self._solvers = _core.RadiationGridSolver([list(self.sections[b.index].contours) for b in self._bands],
+                                               [b.panels for b in self._bands], True, True,
+                                               int(_core.MAX_BODY_PANELS), self.parallel)
         self._solve(first)
         for round_ in range(MAX_ROUNDS):
             new = {}
@@ -406,16 +410,13 @@ class FrequencyGrids:
 
     def _solve(self, frequencies: dict) -> None:
         """One core call for the bands in ``frequencies`` (band index -> omega array)."""
-        keys = sorted(frequencies)
-        bands = [self._bands[k] for k in keys]
-        contours = [list(self.sections[b.index].contours) for b in bands]
-        omegas = [np.asarray(frequencies[k], dtype=float) for k in keys]
+        omegas = [np.asarray(frequencies.get(k, ()), dtype=float) for k in range(len(self._bands))]
         if self.progress is not None:
             self.progress(0, sum(o.size for o in omegas))
-        results = _core.solve_radiation_grids(contours, omegas, self.rho, self.g, [b.panels for b in bands], True,
-                                              True, int(_core.MAX_BODY_PANELS), self.parallel)
-        for band, result in zip(bands, results):
-            band.add(result)
+        results = self._solvers.solve(omegas, self.rho, self.g, self.parallel)
+        for band, result in zip(self._bands, results):
+            if result is not None:
+                band.add(result)
 
     def _refinement(self, grid: StationGrid, probe: Waves) -> np.ndarray:
         """New frequencies for a station: midpoints beside every node whose leave-one-out error
@@ -515,6 +516,25 @@ class FrequencyGrids:
                 G_stack = stack(grid.infinite_products(waves, self.g), G_nodes)       # (4, 3, m)
                 flat(G)[sub] = np.einsum("km,mjk->kj", tw, G_stack[:, :, we[above]])
         return a, b, G
+
+    def sectional_limits(self, omega_low: float):
+        """Per station the sectional added mass (n_station, 3, 3) [influenced, radiating] at
+        infinite frequency and at ``omega_low`` (rad/s) on its first band's panelling, with the
+        panellings kept from the grids (what stations.sectional_limiting_added_mass gives)."""
+        if self.stations is None:
+            raise InputError("frequency grid: sectional_limits before the grids are built (call sectional first)")
+        band_of = {id(b): k for k, b in enumerate(self._bands)}
+        omegas = [np.zeros(0)] * len(self._bands)
+        for bands in self.stations:
+            if bands is not None:
+                omegas[band_of[id(bands[0])]] = np.array([float(omega_low)])
+        results = self._solvers.solve(omegas, self.rho, self.g, self.parallel)
+        inf, low = np.zeros((len(self.sections), 3, 3)), np.zeros((len(self.sections), 3, 3))
+        for s, bands in enumerate(self.stations):
+            if bands is not None:
+                inf[s] = bands[0].added_mass_inf.T
+                low[s] = np.asarray(results[band_of[id(bands[0])]]["added_mass"])[0].T
+        return inf, low
 
     @property
     def unresolved(self) -> list:

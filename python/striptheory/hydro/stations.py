@@ -267,27 +267,19 @@ def section_solver_from_core(stations, *, rho, g, panels=None, progress=None):
     return solver
 
 
-def limiting_added_mass(stations, x, weights, *, rho: float, g: float, omega_low: float, panels=None):
+def limiting_added_mass(stations, x, weights, *, rho: float, g: float, omega_low: float, panels=None,
+                        sectional=None):
     """The ship's zero-speed added mass (6, 6) [influenced, radiating] at infinite frequency (the
     core's phi = 0 free-surface problem per station) and in the low-frequency limit (at
     ``omega_low``, rad/s): strip integrals with ``weights`` over the station positions ``x`` (motion
     frame). In strip theory the 2-D heave added mass grows like ln(1/omega): the low-frequency
-    entries coupling surge, heave and pitch are NaN; sway, roll and yaw have finite limits."""
+    entries coupling surge, heave and pitch are NaN; sway, roll and yaw have finite limits.
+    ``sectional``: the stations' (inf, low) (n_station, 3, 3) [influenced, radiating] when already
+    solved (frequency_grid.FrequencyGrids.sectional_limits, on its kept panellings)."""
     from striptheory.hydro import strip
 
-    same = identical_sections([s.contours for s in stations])
-    wet = [i for i, s in enumerate(stations) if same[i] == i]
-    contours = [list(stations[i].contours) for i in wet]
-    counts = [panels] * len(wet) if panels is not None else None
-    results = _core.solve_radiation_grids(contours, [np.array([omega_low])] * len(wet), rho, g, counts, True, True,
-                                          int(_core.MAX_BODY_PANELS), True)
-    inf = np.zeros((len(stations), 3, 3))
-    low = np.zeros((len(stations), 3, 3))
-    for i, r in zip(wet, results):
-        inf[i] = np.asarray(r["added_mass_inf"]).T           # [influenced, radiating]
-        low[i] = np.asarray(r["added_mass"])[0].T
-    for i in np.flatnonzero(same >= 0):                      # identical sections: the same limits
-        inf[i], low[i] = inf[same[i]], low[same[i]]
+    inf, low = sectional if sectional is not None else sectional_limiting_added_mass(
+        [s.contours for s in stations], rho=rho, g=g, omega_low=omega_low, panels=panels)
     zeros = np.zeros_like(inf)
     A_inf, _ = strip.radiation_coefficients(x, inf, zeros, 1.0, 0.0, weights=weights)
     A_low, _ = strip.radiation_coefficients(x, low, zeros, omega_low, 0.0, weights=weights)
@@ -295,3 +287,21 @@ def limiting_added_mass(stations, x, weights, *, rho: float, g: float, omega_low
     vertical[[0, 2, 4]] = True
     A_low = np.where(vertical[:, None] | vertical[None, :], np.nan, A_low)
     return A_inf, A_low
+
+
+def sectional_limiting_added_mass(contours, *, rho: float, g: float, omega_low: float, panels=None):
+    """Per station (contours: its list, empty when dry) the sectional added mass (n, 3, 3)
+    [influenced, radiating] at infinite frequency and at ``omega_low``; identical sections solved once."""
+    same = identical_sections(contours)
+    wet = [i for i, c in enumerate(contours) if same[i] == i]
+    counts = [panels] * len(wet) if panels is not None else None
+    results = _core.solve_radiation_grids([list(contours[i]) for i in wet], [np.array([omega_low])] * len(wet), rho, g,
+                                          counts, True, True, int(_core.MAX_BODY_PANELS), True)
+    inf = np.zeros((len(contours), 3, 3))
+    low = np.zeros((len(contours), 3, 3))
+    for i, r in zip(wet, results):
+        inf[i] = np.asarray(r["added_mass_inf"]).T           # [influenced, radiating]
+        low[i] = np.asarray(r["added_mass"])[0].T
+    for i in np.flatnonzero(same >= 0):                      # identical sections: the same limits
+        inf[i], low[i] = inf[same[i]], low[same[i]]
+    return inf, low

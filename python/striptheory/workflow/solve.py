@@ -201,7 +201,7 @@ def solve(case, *, method: str = "auto", diffraction: str | None = None, panels=
         fins=len(case.fins),
         method=("grid" if grid else "exact") if section_solver is None else "given section solver",
     )
-    _add_limiting_added_mass(ds, stations, x, case, panels)
+    _add_limiting_added_mass(ds, stations, x, case, panels, solver)
     _add_unresolved(ds, solver)
     if isinstance(solver, FrequencyGrids):
         grid = solver.summary()
@@ -241,12 +241,14 @@ def case_points_motion_frame(case, points=None) -> dict:
     return {n: tuple(p - origin) for n, p in zip(names, xyz)}
 
 
-def _add_limiting_added_mass(ds, stations, x, case, panels) -> None:
+def _add_limiting_added_mass(ds, stations, x, case, panels, solver=None) -> None:
     """Zero-speed added mass at infinite frequency and in the low-frequency limit (for exports
-    such as WAMIT's PER = 0 and -1 rows, and the time domain's A_inf), dataset index order."""
+    such as WAMIT's PER = 0 and -1 rows, and the time domain's A_inf), dataset index order; on a
+    grid solver's kept panellings when it has them."""
     low = 1e-3 * float(ds.attrs["omega_e_floor"])
+    limits = getattr(solver, "sectional_limits", None)
     A_inf, A_low = limiting_added_mass(stations, x, integration_weights(x), rho=case.rho, g=case.g, omega_low=low,
-                                       panels=panels)
+                                       panels=panels, sectional=limits(low) if limits is not None else None)
     dims = ("radiating_dof", "influenced_dof")
     ds["added_mass_infinite_frequency"] = (dims, A_inf.T, {
         "units": "kg, kg m, kg m^2", "long_name": "zero-speed added mass at infinite frequency (phi = 0 on the free surface)"})
