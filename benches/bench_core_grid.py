@@ -1,10 +1,12 @@
-"""The core's share of the standard case on one core: the exact calls the grid path makes to
-`_core.solve_radiation_grids` (recorded during one solve of the standard case: Wigley I, 21
-sections, PDStrip's grid, see bench_standard.py), replayed alone and timed as the process's CPU
-time (fastest of --repeat), with this checkout's compiled core and, given --baseline, with
-another build of it (for instance main's) loaded beside it in the same process, so that both
-figures come from the same run and the same machine load; with a baseline the results are
-compared too (largest difference relative to each array's largest entry).
+"""The core's share of the standard case on one core: the exact calls the grid path makes to the
+core (its kept `_core.RadiationGridSolver` and that solver's `solve` calls, recorded during one
+solve of the standard case: Wigley I, 21 sections, PDStrip's grid, see bench_standard.py),
+replayed alone and timed as the process's CPU time (fastest of --repeat), with this checkout's
+compiled core and, given --baseline, with another build of it (for instance main's) loaded beside
+it in the same process, so that both figures come from the same run and the same machine load; a
+baseline without the kept solver answers each solve call by `solve_radiation_grids` (panelling the
+sections each time, as the grid path did before). With a baseline the results are compared too
+(largest difference relative to each array's largest entry).
 
     python benches/bench_core_grid.py
     python benches/bench_core_grid.py --baseline /path/to/main/python/striptheory/_core.abi3.so
@@ -30,23 +32,28 @@ from bench_standard import wigley_case  # noqa: E402
 
 
 def recorded_calls():
-    """The (args, kwargs) of every `solve_radiation_grids` call of one grid-path solve."""
+    """[(constructor args, [solve args, ...])] of every kept solver of one grid-path solve."""
     import striptheory._core as core
     from striptheory.workflow.solve import solve
 
-    calls = []
-    original = core.solve_radiation_grids
+    sessions = []
+    original = core.RadiationGridSolver
 
-    def record(*a, **k):
-        calls.append((a, k))
-        return original(*a, **k)
+    class Recording:
+        def __init__(self, *a):
+            self.kept, self.calls = original(*a), []
+            sessions.append((a, self.calls))
 
-    core.solve_radiation_grids = record
+        def solve(self, *a):
+            self.calls.append(a)
+            return self.kept.solve(*a)
+
+    core.RadiationGridSolver = Recording
     try:
         solve(wigley_case(), method="grid")
     finally:
-        core.solve_radiation_grids = original
-    return calls
+        core.RadiationGridSolver = original
+    return sessions
 
 
 def load_core(path: str):
@@ -57,12 +64,26 @@ def load_core(path: str):
     return module
 
 
-def replay(core, calls, repeat):
+def replay_once(core, sessions):
+    """The results of every recorded solve call, on ``core``'s kept solver or, a build without
+    one, by solve_radiation_grids per call."""
+    out = []
+    for (sections, panels, remove_irregular, richardson, max_panels, parallel), calls in sessions:
+        if hasattr(core, "RadiationGridSolver"):
+            kept = core.RadiationGridSolver(sections, panels, remove_irregular, richardson, max_panels, parallel)
+            out += [kept.solve(*c) for c in calls]
+        else:
+            out += [core.solve_radiation_grids(sections, omegas, rho, g, panels, remove_irregular, richardson,
+                                               max_panels, par) for omegas, rho, g, par in calls]
+    return out
+
+
+def replay(core, sessions, repeat):
     """(fastest CPU time of all calls in s, the last results)."""
     best, out = np.inf, None
     for _ in range(repeat):
         t0 = time.process_time()
-        out = [core.solve_radiation_grids(*a, **k) for a, k in calls]
+        out = replay_once(core, sessions)
         best = min(best, time.process_time() - t0)
     return best, out
 
@@ -91,8 +112,9 @@ def main(argv=None):
     import striptheory._core as core
 
     calls = recorded_calls()
-    nodes = sum(len(np.asarray(o)) for a, k in calls for o in (k.get("omegas") or a[1]))
-    print(f"standard case (Wigley I, PDStrip grid): {len(calls)} core call(s), {nodes} grid nodes")
+    nodes = sum(len(np.asarray(o)) for _, solves in calls for c in solves for o in c[0])
+    print(f"standard case (Wigley I, PDStrip grid): {len(calls)} kept solver(s), "
+          f"{sum(len(solves) for _, solves in calls)} solve call(s), {nodes} grid nodes")
     cores = [("this checkout", core)]
     if args.baseline:
         cores.append(("baseline " + args.baseline, load_core(args.baseline)))

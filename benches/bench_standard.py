@@ -69,7 +69,7 @@ def timed_solve(make_case, method, repeat=1):
     import striptheory._core as core
     from striptheory.workflow.solve import solve
 
-    names = ("solve_radiation_grids", "solve_sections")
+    names = ("solve_radiation_grids", "solve_sections", "RadiationGridSolver")
     originals = {n: getattr(core, n) for n in names}
     spent = []
 
@@ -82,10 +82,20 @@ def timed_solve(make_case, method, repeat=1):
                 spent.append(time.process_time() - t0)
         return inner
 
+    class KeptSolver:
+        """The core's kept solver, its construction and solve calls timed."""
+
+        def __init__(self, *a, **k):
+            self.kept = wrap(originals["RadiationGridSolver"])(*a, **k)
+
+        def solve(self, *a, **k):
+            return wrap(self.kept.solve)(*a, **k)
+
     runs = []
     try:
-        for n in names:
+        for n in names[:2]:
             setattr(core, n, wrap(originals[n]))
+        core.RadiationGridSolver = KeptSolver
         for _ in range(repeat):
             case = make_case()
             spent.clear()
