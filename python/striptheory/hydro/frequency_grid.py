@@ -162,12 +162,17 @@ class Waves:
         """Identity by content (the caches of V, E and G products key on it; an id could be reused)."""
         return (self.k.tobytes(), self.heading.tobytes())
 
+    def subset(self, columns: np.ndarray) -> "Waves":
+        """The waves ``columns`` (indices into k and heading) alone (a band that few combinations reach)."""
+        return Waves(k=self.k[columns], heading=self.heading[columns], index=np.zeros((0, 0), dtype=int))
 
-def wave_matrices(nodes, normals, weights, k, heading, g):
+
+def wave_matrices(nodes, normals, weights, k, heading, g, froude_krylov: bool = True):
     """(V, E) for waves (k (m,), heading (m,) rad) at the port nodes of a quadrature (nodes (nq, 2)
     of (y, z), mode normals (nq, 3), weights (nq,)): V (2, m, nq) the weighted v + v' (symmetric
     mode) and v - v' (antisymmetric modes) of the module doc; E (2, m, nq) the weighted
-    e^{kz} (e^{-iky sin mu} +- e^{+iky sin mu}) of the Froude-Krylov force."""
+    e^{kz} (e^{-iky sin mu} +- e^{+iky sin mu}) of the Froude-Krylov force (None unless
+    ``froude_krylov``: only the first band's quadrature gives it)."""
     k = np.asarray(k, dtype=float)[:, None]
     s = np.sin(np.asarray(heading, dtype=float))[:, None]
     y, z = nodes[None, :, 0], nodes[None, :, 1]
@@ -186,6 +191,8 @@ def wave_matrices(nodes, normals, weights, k, heading, g):
     V[0].imag = root * decay * (c * nz - s * sn * ny)
     V[1].real = root * decay * (s * c * ny + sn * nz)
     V[1].imag = 0.0
+    if not froude_krylov:
+        return V, None
     E = np.empty_like(V)
     E[0].real = decay * c
     E[0].imag = 0.0
@@ -224,10 +231,12 @@ class Quadrature:
         return (cls(nodes=nodes[port], normals=np.asarray(q["normals"])[port], weights=np.asarray(q["weights"])[port],
                      potential_inf=np.asarray(q["body_potential_inf"])[:, port]), port)
 
-    def matrices(self, waves: Waves, g: float):
+    def matrices(self, waves: Waves, g: float, froude_krylov: bool = False):
+        """(V, E) of ``waves`` (wave_matrices; E None unless ``froude_krylov``), kept per waves."""
         key = (waves.key, g)
-        if key not in self._cache:
-            self._cache[key] = wave_matrices(self.nodes, self.normals, self.weights, waves.k, waves.heading, g)
+        if key not in self._cache or (froude_krylov and self._cache[key][1] is None):
+            self._cache[key] = wave_matrices(self.nodes, self.normals, self.weights, waves.k, waves.heading, g,
+                                             froude_krylov)
         return self._cache[key]
 
 
@@ -314,7 +323,7 @@ class StationGrid:
     def froude_krylov(self, waves: Waves, g: float, rho: float) -> np.ndarray:
         """(m, 3) Froude-Krylov force per unit length and wave amplitude (first node's quadrature)."""
         q = self.quadratures[self.potential[0][0]]
-        _, E = q.matrices(waves, g)
+        _, E = q.matrices(waves, g, froude_krylov=True)
         return -rho * g * np.stack([E[0 if MODE_SIGN[j] > 0 else 1] @ q.normals[:, j] for j in range(3)], axis=-1)
 
 
@@ -496,8 +505,12 @@ class FrequencyGrids:
             lower = top
             if not here.any():
                 continue
-            G_nodes = grid.forces_at_nodes(waves, self.g)                              # (n, 3, m)
             xe, we = np.minimum(x_eval[here], top), wave[here]
+            band_waves = waves
+            columns, inverse = np.unique(we, return_inverse=True)
+            if columns.size < waves.k.size // 2:      # a band few combinations reach (the top band): their waves
+                we, band_waves = inverse, waves.subset(columns)
+            G_nodes = grid.forces_at_nodes(band_waves, self.g)                         # (n, 3, m)
             idx, lw = lagrange_weights(x, xe)
             a[here] = np.einsum("km,kmij->kij", lw, grid.added_mass[idx])
             b[here] = np.einsum("km,kmij->kij", lw, grid.radiation_damping[idx])
@@ -513,7 +526,7 @@ class FrequencyGrids:
                 flat = lambda arr: arr.reshape((-1,) + arr.shape[x_eval.ndim:])  # noqa: E731
                 flat(a)[sub] = np.einsum("km,mij->kij", tw, stack(grid.added_mass_inf, grid.added_mass))
                 flat(b)[sub] = np.einsum("km,mij->kij", tw, stack(np.zeros((3, 3)), grid.radiation_damping))
-                G_stack = stack(grid.infinite_products(waves, self.g), G_nodes)       # (4, 3, m)
+                G_stack = stack(grid.infinite_products(band_waves, self.g), G_nodes)  # (4, 3, m)
                 flat(G)[sub] = np.einsum("km,mjk->kj", tw, G_stack[:, :, we[above]])
         return a, b, G
 
