@@ -52,6 +52,56 @@ pub fn rankine_gradient(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [gt * t[0] + gm * m[0], gt * t[1] + gm * m[1]]
 }
 
+/// A field point p seen from one node q: w = p - q, ln |w|^2 (0 at w = 0) and arg w, the parts
+/// of the segment integrals that the two segments meeting at q share (`rankine_from_nodes`).
+#[derive(Debug, Clone, Copy)]
+pub struct NodeView {
+    q: [f64; 2],
+    w: [f64; 2],
+    ln_r2: f64,
+    arg: f64,
+}
+
+#[inline]
+pub fn node_view(p: [f64; 2], q: [f64; 2]) -> NodeView {
+    let w = [p[0] - q[0], p[1] - q[1]];
+    let r2 = w[0] * w[0] + w[1] * w[1];
+    NodeView { q, w, ln_r2: if r2 > 0.0 { r2.ln() } else { 0.0 }, arg: w[1].atan2(w[0]) }
+}
+
+/// `rankine_potential` and `rankine_gradient` of the segment a -> b from the field point's views
+/// of its end nodes: the same closed forms, with the logarithms and angles taken per node (two
+/// transcendentals a node instead of seven a segment). In the segment's frame u + i eta =
+/// conj(w) (t_y + i t_z), so the angle the segment subtends, atan2(eta, u2) - atan2(eta, u1), is
+/// arg w_a - arg w_b taken into (-pi, pi) with the sign of eta (it lies there: u runs over a
+/// segment off p).
+#[inline]
+pub fn rankine_from_nodes(a: &NodeView, b: &NodeView) -> (f64, [f64; 2]) {
+    // the segment from its nodes, not from p's views of them (their difference loses digits far off)
+    let d = [b.q[0] - a.q[0], b.q[1] - a.q[1]];
+    let l = (d[0] * d[0] + d[1] * d[1]).sqrt();
+    let t = [d[0] / l, d[1] / l];
+    let m = [t[1], -t[0]];
+    let u1 = a.w[0] * t[0] + a.w[1] * t[1];
+    let eta = a.w[0] * m[0] + a.w[1] * m[1];
+    let u2 = u1 - l;
+    let subtended = if eta == 0.0 {
+        if u1 > 0.0 && u2 < 0.0 { PI } else { 0.0 }
+    } else {
+        // the angle has the sign of eta (p beside the segment: near +-pi the node angles alone
+        // cannot tell the side)
+        let mut s = (a.arg - b.arg).abs();
+        if s > PI {
+            s = 2.0 * PI - s;
+        }
+        s.copysign(eta)
+    };
+    // prim(v) = v ln r(v) - v + |eta| atan2(v, |eta|); the atan2 difference is |subtended|
+    let potential = 0.5 * (u1 * a.ln_r2 - u2 * b.ln_r2) - l + if eta == 0.0 { 0.0 } else { eta.abs() * subtended.abs() };
+    let gt = 0.5 * (a.ln_r2 - b.ln_r2);
+    (potential, [gt * t[0] + subtended * m[0], gt * t[1] + subtended * m[1]])
+}
+
 /// Z = (z + zeta) + i (y - eta) for field p and source q.
 #[inline]
 pub fn zeta_var(p: [f64; 2], q: [f64; 2]) -> C64 {
@@ -210,6 +260,35 @@ mod tests {
             let gc = rankine_gradient(p, a, b);
             assert!((gq.re - gc[0]).abs() < 1e-7 * (1.0 + gc[0].abs()), "grad y {p:?}: {gq} vs {gc:?}");
             assert!((gq.im - gc[1]).abs() < 1e-7 * (1.0 + gc[1].abs()), "grad z {p:?}: {gq} vs {gc:?}");
+        }
+    }
+
+    #[test]
+    fn rankine_from_node_views_equals_the_segment_closed_forms() {
+        // every case above plus points on the segments' lines, at their ends and off to the sides
+        let mut pts: Vec<([f64; 2], [f64; 2], [f64; 2])> = cases().into_iter().map(|(p, a, b, _)| (p, a, b)).collect();
+        for (a, b) in [([0.2, -1.0], [0.9, -0.4]), ([0.0, -0.5], [0.5, -0.5]), ([0.5, 0.0], [0.1, 0.0]), ([0.3, -0.2], [0.3, -0.9])] {
+            for s in [-2.0, -0.5, 0.0, 0.25, 0.5, 1.0, 1.5, 3.0] {
+                for off in [0.0, 1e-9, -1e-6, 0.3, -2.0] {
+                    let d = [b[0] - a[0], b[1] - a[1]];
+                    pts.push(([a[0] + s * d[0] + off * d[1], a[1] + s * d[1] - off * d[0]], a, b));
+                }
+            }
+        }
+        // (near an end node the logarithm's argument is the difference of nearly equal points:
+        // both forms are as ill-conditioned there; the solver's field points are panel midpoints)
+        let near_end = |p: [f64; 2], q: [f64; 2], l: f64| (p[0] - q[0]).hypot(p[1] - q[1]) < 1e-3 * l;
+        for (p, a, b) in pts {
+            let l = (b[0] - a[0]).hypot(b[1] - a[1]);
+            if near_end(p, a, l) || near_end(p, b, l) {
+                continue;
+            }
+            let (pot, grad) = rankine_from_nodes(&node_view(p, a), &node_view(p, b));
+            let (pc, gc) = (rankine_potential(p, a, b), rankine_gradient(p, a, b));
+            assert!((pot - pc).abs() <= 1e-13 * (1.0 + pc.abs()), "{p:?} {a:?} {b:?}: {pot} vs {pc}");
+            for k in 0..2 {
+                assert!((grad[k] - gc[k]).abs() <= 1e-12 * (1.0 + gc[k].abs()), "{p:?} {a:?} {b:?}: {grad:?} vs {gc:?}");
+            }
         }
     }
 

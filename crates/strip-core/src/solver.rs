@@ -25,7 +25,7 @@
 
 use crate::error::CoreError;
 use crate::geometry::{ContourKind, PanelOptions, Panels, SectionGeometry, DEFAULT_BODY_PANELS};
-use crate::green::{rankine_gradient, rankine_potential, NodeValues};
+use crate::green::{node_view, rankine_from_nodes, NodeValues};
 use crate::lu::solve_dense;
 use crate::special::{kernel_table, minus_log_and_column, wave_kernel_impl, wave_kernel_known_impl, wave_kernel_pair_impl, wave_kernel_pair_known_impl, wave_kernel_quad_known_impl, WaveKernel};
 use faer::linalg::solvers::Solve;
@@ -266,30 +266,30 @@ impl CloseFit {
         let mut r_pot_m = vec![0.0; nb * nb];
         let mut r_nor_d = vec![0.0; nb * nb];
         let mut r_nor_m = vec![0.0; nb * nb];
+        // each field point's view of every node and of its mirror, image and mirrored image: the
+        // segment integrals of neighbouring panels share their common node's logarithm and angle
+        let nn = panels.nodes.len();
+        let mut views = vec![[node_view([0.0, -1.0], [0.0, 0.0]); 4]; nn];
         for (i, pi) in panels.body.iter().enumerate() {
             let x = pi.mid;
+            for (v, q) in views.iter_mut().zip(&panels.nodes) {
+                *v = [node_view(x, *q), node_view(x, mirror(*q)), node_view(x, image(*q)), node_view(x, image(mirror(*q)))];
+            }
             for (j, pj) in panels.body.iter().enumerate() {
-                let (a, b) = (pj.a, pj.b);
-                let (ma, mb) = (mirror(a), mirror(b));
-                let (ia, ib) = (image(a), image(b));
-                let (mia, mib) = (image(ma), image(mb));
+                let (va, vb) = (&views[pj.ia], &views[pj.ib]);
+                let (pd, gd) = rankine_from_nodes(&va[0], &vb[0]);
+                let (pm, gm) = rankine_from_nodes(&va[1], &vb[1]);
+                let (pid, gi) = rankine_from_nodes(&va[2], &vb[2]);
+                let (pmi, gmi) = rankine_from_nodes(&va[3], &vb[3]);
                 let k = i * nb + j;
-                r_pot_d[k] = rankine_potential(x, a, b) - rankine_potential(x, ia, ib);
-                r_pot_m[k] = rankine_potential(x, ma, mb) - rankine_potential(x, mia, mib);
-                let gd = if i == j {
-                    // Self panel: the principal value vanishes, the jump from the fluid side is +pi.
-                    [PI * pi.n[0], PI * pi.n[1]]
-                } else {
-                    rankine_gradient(x, a, b)
-                };
-                let gi = rankine_gradient(x, ia, ib);
-                let gm = rankine_gradient(x, ma, mb);
-                let gmi = rankine_gradient(x, mia, mib);
+                r_pot_d[k] = pd - pid;
+                r_pot_m[k] = pm - pmi;
+                // Self panel: the principal value vanishes, the jump from the fluid side is +pi.
+                let gd = if i == j { [PI * pi.n[0], PI * pi.n[1]] } else { gd };
                 r_nor_d[k] = dot(gd, pi.n) - dot(gi, pi.n);
                 r_nor_m[k] = dot(gm, pi.n) - dot(gmi, pi.n);
             }
         }
-        let nn = panels.nodes.len();
         let logs = if nn <= PAIR_LOG_MAX_NODES {
             field
                 .iter()
