@@ -264,13 +264,18 @@ class StationGrid:
     quadratures: dict = field(default_factory=dict)   # body panels -> Quadrature
     added_mass_inf: np.ndarray | None = None          # (3, 3) [radiating, influenced]
     interpolation_error: float = np.nan
-    rounds: int = 0
-    _forces: dict = field(default_factory=dict, repr=False)   # (waves.key, g) -> {omega: G (3, m)}
+    rounds: int = 0                                   # refinement rounds that added nodes
+    _forces: dict = field(default_factory=dict, repr=False)   # (waves.key, g) -> (omega, G) of the nodes done
 
     @property
     def x(self) -> np.ndarray:
         """The grid variable ln(omega^2) = ln(nu) + ln(g)."""
         return np.log(self.omega**2)
+
+    @property
+    def coefficients(self) -> np.ndarray:
+        """(n, 2, 3, 3) the added mass and damping of the nodes together (one interpolation)."""
+        return np.stack([self.added_mass, self.radiation_damping], axis=1)
 
     def add(self, result: dict) -> None:
         """Merge a core result for new frequencies (solve_radiation_grids' dict of one station)."""
@@ -304,15 +309,20 @@ class StationGrid:
     def forces_at_nodes(self, waves: Waves, g: float) -> np.ndarray:
         """G (n, 3, m) = sum psi V at every grid node for the distinct waves (module doc); the
         nodes' products are kept, so refinement rounds compute only those of new nodes."""
-        known = self._forces.setdefault((waves.key, g), {})
-        missing = [i for i, w in enumerate(self.omega) if w not in known]
+        done_omega, done = self._forces.get((waves.key, g), (np.zeros(0), np.zeros((0, 3, waves.k.size), complex)))
+        if done_omega.size == self.omega.size:          # nodes are only ever added
+            return done
+        missing = np.flatnonzero(~np.isin(self.omega, done_omega))
         keys = np.array([self.potential[i][0] for i in missing], dtype=int)
+        fresh = np.empty((missing.size, 3, waves.k.size), dtype=complex)
         for key in np.unique(keys):
             V, _ = self.quadratures[int(key)].matrices(waves, g)
-            rows = [missing[r] for r in np.flatnonzero(keys == key)]
-            for i, G in zip(rows, haskind_products(np.stack([self.potential[i][1] for i in rows]), V)):
-                known[self.omega[i]] = G
-        return np.stack([known[w] for w in self.omega]) if self.omega.size else np.zeros((0, 3, waves.k.size), complex)
+            rows = np.flatnonzero(keys == key)
+            fresh[rows] = haskind_products(np.stack([self.potential[missing[r]][1] for r in rows]), V)
+        omega = np.concatenate([done_omega, self.omega[missing]])
+        order = np.argsort(omega, kind="stable")
+        self._forces[(waves.key, g)] = (omega[order], np.concatenate([done, fresh])[order])
+        return self._forces[(waves.key, g)][1]
 
     def infinite_products(self, waves: Waves, g: float) -> np.ndarray:
         """G_inf (3, m): sum psi_inf V on the top node's quadrature."""
@@ -401,16 +411,19 @@ class FrequencyGrids:
                                                [b.panels for b in self._bands], True, True,
                                                int(_core.MAX_BODY_PANELS), self.parallel)
         self._solve(first)
-        for round_ in range(MAX_ROUNDS):
+        changed = first
+        for _ in range(MAX_ROUNDS):
             new = {}
-            for b_index, band in enumerate(self._bands):
+            for b_index in changed:           # a band without new nodes would ask for the same again
+                band = self._bands[b_index]
                 more = self._refinement(band, probe)
-                band.rounds = round_
                 if more.size and band.omega.size + more.size <= MAX_NODES:
                     new[b_index] = more
+                    band.rounds += 1
             if not new:
                 break
             self._solve(new)
+            changed = new
         for station, bands in enumerate(self.stations):
             if bands is not None:
                 flagged = lambda name: np.concatenate([getattr(b, name)[~b.resolved] for b in bands])  # noqa: E731
@@ -482,19 +495,20 @@ class FrequencyGrids:
                 for name in out:
                     out[name][:, :, :, s] = out[name][:, :, :, first]
                 continue
-            a, b, G = self._station_at(bands, x_eval, wave, waves)
-            out["added_mass"][..., s, :, :] = np.swapaxes(a, -1, -2)
-            out["radiation_damping"][..., s, :, :] = np.swapaxes(b, -1, -2)
-            out["diffraction_force_haskind"][..., s, :] = -1j * self.rho * cond.omega_eval[..., None] * G
+            # first: it builds the first band's wave matrices with the Froude-Krylov part, which
+            # the Haskind products then reuse
             out["froude_krylov_force"][..., s, :] = bands[0].froude_krylov(waves, self.g, self.rho)[wave]
+            ab, G = self._station_at(bands, x_eval, wave, waves)
+            out["added_mass"][..., s, :, :] = ab[..., 0, :, :]
+            out["radiation_damping"][..., s, :, :] = ab[..., 1, :, :]
+            out["diffraction_force_haskind"][..., s, :] = -1j * self.rho * cond.omega_eval[..., None] * G
         return out
 
     def _station_at(self, bands: list, x_eval, wave, waves: Waves):
-        """a, b (..., 3, 3) [radiating, influenced] and G (..., 3) at the evaluated x = ln(omega^2)
-        of the combinations (wave: their distinct-wave indices), band by band, the top band's tail
-        above the grid."""
-        a = np.zeros(x_eval.shape + (3, 3))
-        b = np.zeros(x_eval.shape + (3, 3))
+        """a and b (..., 2, 3, 3) [influenced, radiating] and G (..., 3) at the evaluated
+        x = ln(omega^2) of the combinations (wave: their distinct-wave indices), band by band, the
+        top band's tail above the grid."""
+        ab = np.zeros(x_eval.shape + (2, 3, 3))
         G = np.zeros(x_eval.shape + (3,), dtype=complex)
         lower = -np.inf
         for number, grid in enumerate(bands):
@@ -512,8 +526,7 @@ class FrequencyGrids:
                 we, band_waves = inverse, waves.subset(columns)
             G_nodes = grid.forces_at_nodes(band_waves, self.g)                         # (n, 3, m)
             idx, lw = lagrange_weights(x, xe)
-            a[here] = np.einsum("km,kmij->kij", lw, grid.added_mass[idx])
-            b[here] = np.einsum("km,kmij->kij", lw, grid.radiation_damping[idx])
+            ab[here] = np.einsum("km,kmpij->kpji", lw, grid.coefficients[idx])
             G[here] = np.einsum("km,kmj->kj", lw, G_nodes[idx, :, we[:, None]])
             above = x_eval[here] > top
             if above.any():
@@ -524,11 +537,11 @@ class FrequencyGrids:
                 stack = lambda inf, v: np.concatenate([inf[None], v[[-1, -2, -3]]])  # noqa: E731
                 sub = np.flatnonzero(here)[above]
                 flat = lambda arr: arr.reshape((-1,) + arr.shape[x_eval.ndim:])  # noqa: E731
-                flat(a)[sub] = np.einsum("km,mij->kij", tw, stack(grid.added_mass_inf, grid.added_mass))
-                flat(b)[sub] = np.einsum("km,mij->kij", tw, stack(np.zeros((3, 3)), grid.radiation_damping))
+                limit = np.stack([grid.added_mass_inf, np.zeros((3, 3))])                  # a(inf), b = 0
+                flat(ab)[sub] = np.einsum("km,mpij->kpji", tw, stack(limit, grid.coefficients))
                 G_stack = stack(grid.infinite_products(band_waves, self.g), G_nodes)  # (4, 3, m)
                 flat(G)[sub] = np.einsum("km,mjk->kj", tw, G_stack[:, :, we[above]])
-        return a, b, G
+        return ab, G
 
     def sectional_limits(self, omega_low: float):
         """Per station the sectional added mass (n_station, 3, 3) [influenced, radiating] at
