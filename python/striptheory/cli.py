@@ -21,6 +21,8 @@ and ``plot`` are added there by their modules.
 from __future__ import annotations
 
 import argparse
+import atexit
+import gc
 import logging
 import sys
 import time
@@ -732,7 +734,16 @@ def configure_logging(quiet: bool = False, verbose: bool = False) -> None:
     LOGGER.propagate = False
 
 
+def _no_collection_at_exit() -> None:
+    """At exit, before the interpreter's teardown: its garbage collections would walk every object of
+    numpy, pandas and xarray (0.15 s of a `run`, 0.25 s with dask imported) that the system frees
+    with the process anyway. Files are closed by then (every writer closes its own)."""
+    gc.freeze()
+
+
 def main(argv=None) -> int:
+    atexit.unregister(_no_collection_at_exit)     # once per process, however often main runs
+    atexit.register(_no_collection_at_exit)
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
