@@ -24,11 +24,11 @@ import argparse
 import atexit
 import gc
 import logging
+import math
+import os
 import sys
 import time
 from pathlib import Path
-
-import numpy as np
 
 from striptheory.errors import StripTheoryError
 from striptheory.progress import LOGGER
@@ -518,7 +518,7 @@ def simulate_command(args) -> int:
 
 def _period_text(period: float) -> str:
     # No undamped natural period exists where the restoring is not positive (e.g. GMt <= 0 in roll).
-    return f"{period:.2f}" if np.isfinite(period) else "none (restoring not positive)"
+    return f"{period:.2f}" if math.isfinite(period) else "none (restoring not positive)"
 
 
 #: |rao| below which a mode counts as not excited (round-off), as in the RAO plots.
@@ -530,6 +530,8 @@ RAO_UNITS = {"heave": "m/m", "roll": "rad/rad (per wave slope)", "pitch": "rad/r
 def excitable_dofs(directions_deg) -> tuple[str, ...]:
     """The modes of heave, roll and pitch the wave directions can excite: roll (like sway and yaw)
     needs a wave with a side component, sin(mu) != 0; head and following seas only leave it at rest."""
+    import numpy as np
+
     oblique = np.any(np.abs(np.sin(np.radians(np.asarray(directions_deg, dtype=float)))) > 1e-9)
     return ("heave", "roll", "pitch") if oblique else ("heave", "pitch")
 
@@ -555,7 +557,7 @@ def summary(ds, elapsed: float) -> str:
     if "displacement" in ds.attrs:
         loading.append(f"displacement {float(ds.attrs['displacement']) / 1e3:.6g} t")
     for key, label in (("draught", "draught"), ("trim", "trim"), ("gm_t", "GM_T"), ("gm_l", "GM_L")):
-        if key in ds.attrs and np.isfinite(float(ds.attrs[key])):
+        if key in ds.attrs and math.isfinite(float(ds.attrs[key])):
             loading.append(f"{label} {float(ds.attrs[key]):.4g} m")
     if loading:
         lines.append("  loading: " + ", ".join(loading))
@@ -647,6 +649,8 @@ def _add_hydrostatics(subparsers):
 
 
 def hydrostatics_command(args) -> int:
+    import numpy as np
+
     from striptheory.errors import InputError
     from striptheory.workflow.hydrostatics import format_hydrostatics, hydrostatics_rows, write_hydrostatics_csv
 
@@ -744,6 +748,11 @@ def _no_collection_at_exit() -> None:
 def main(argv=None) -> int:
     atexit.unregister(_no_collection_at_exit)     # once per process, however often main runs
     atexit.register(_no_collection_at_exit)
+    if "numpy" not in sys.modules:
+        # one BLAS thread per process, as hydro.motions solves (small products; the parallelism is the
+        # core's threads and the batch's processes), chosen before numpy loads OpenBLAS: starting its
+        # thread pool costs 0.1 s of CPU. An explicit setting is kept.
+        os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
