@@ -103,6 +103,20 @@ def test_underwater_contours_carry_the_hydrostatic_section_area():
         assert 2 * area == pytest.approx(sec.area, rel=1e-9)
 
 
+@pytest.mark.parametrize("n_points", [48, None])
+def test_kept_underwater_sections_equal_a_fresh_cut_and_are_read_only(n_points):
+    hull = Hull.read("hulls/s175/s175_stations.csv")
+    first = hull.underwater_sections(9.5, 0.3, n_points=n_points)
+    again = hull.underwater_sections(9.5, 0.3, n_points=n_points)
+    fresh = Hull.read("hulls/s175/s175_stations.csv").underwater_sections(9.5, 0.3, n_points=n_points)
+    assert again is not first                      # a list of its own; the stations are shared
+    for a, b in zip(again, fresh):
+        fields = lambda s: (s.index, s.x, s.beam, s.draught, s.area, s.girth, s.waterline_inertia, s.kinds)  # noqa: E731
+        assert fields(a) == fields(b) and len(a.contours) == len(b.contours)
+        for ca, cb in zip(a.contours, b.contours):
+            assert np.array_equal(ca, cb) and not ca.flags.writeable
+
+
 def test_zero_breadth_end_stations_give_empty_contours_and_no_transom():
     hull = Hull.wigley(1)
     secs = hull.underwater_sections(0.1875)

@@ -69,8 +69,8 @@ from striptheory.geometry.limits import (
 from striptheory.geometry.offsets import stations_from_offsets
 from striptheory.geometry.section import Section
 
-#: Conditions whose hydrostatics a Hull keeps (Hull.hydrostatics).
-HYDROSTATICS_CACHE_SIZE = 64
+#: Conditions whose hydrostatics and underwater sections a Hull keeps (each).
+CONDITION_CACHE_SIZE = 64
 
 
 @dataclass(frozen=True)
@@ -120,6 +120,14 @@ def _check_proportion(contour, length, located):
         k, col = big[0]
         check_offset(f"{located}, point {k}", "half-breadth y" if col == 0 else "height z",
                      contour[k, col], length)
+
+
+def _cross(a, b):
+    """np.cross of two (n, 3) arrays, the same products and differences without its axis handling
+    (most of the ruled surface's time on short contours)."""
+    return np.column_stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
+                            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]])
 
 
 class Hull:
@@ -424,7 +432,33 @@ class Hull:
         """The immersed part of every station at the mean draught ``draught`` (m, at Lpp/2) and
         ``trim`` (m, by the stern positive), resampled to about ``n_points`` points per contour
         (``None``: the cut polyline through the station's own points).
-        Contours are in the section frame (z = 0 at the local waterline); see UnderwaterStation."""
+        Contours are in the section frame (z = 0 at the local waterline); see UnderwaterStation.
+
+        Kept per condition, as the hydrostatics (a case cuts its hull for the hydrostatics, the
+        restoring matrix and each solve): the stations are shared, their contours read-only."""
+        try:
+            key = (float(draught), float(trim), n_points)
+            hash(key)
+        except (TypeError, ValueError):     # not numbers: the checks inside say what was expected
+            key = None
+        return list(self._kept("_sections_cache", key, lambda: self._underwater_sections(draught, trim, n_points)))
+
+    def _kept(self, cache_name: str, key, compute):
+        """compute() kept under ``key`` in the cache ``cache_name`` (None: computed, not kept); a
+        Hull does not change after it is built. A full cache starts again (a draught search asks
+        for many conditions)."""
+        cache = self.__dict__.setdefault(cache_name, {})
+        value = cache.get(key) if key is not None else None
+        if value is None:
+            value = compute()
+            if key is not None:
+                if len(cache) >= CONDITION_CACHE_SIZE:
+                    cache.clear()
+                cache[key] = value
+        return value
+
+    def _underwater_sections(self, draught, trim, n_points) -> list[UnderwaterStation]:
+        """The stations of :meth:`underwater_sections`, computed."""
         h_all = self._check_draught(draught, trim)
         result = []
         # stations alike (fore and aft of a symmetric hull, a parallel middle body) are resampled
@@ -471,6 +505,7 @@ class Hull:
                     sec[-1, 1] = 0.0
                 if kind == "demihull":
                     sec[0, 1] = 0.0
+                sec.setflags(write=False)           # kept and shared (underwater_sections)
                 contours.append(sec)
                 wets.append(wet)
                 kinds.append(kind)
@@ -531,14 +566,7 @@ class Hull:
             key = (float(draught), float(trim), float(rho), float(g), str(integration))
         except (TypeError, ValueError):     # not numbers: the checks inside say what was expected
             key = None
-        cache = self.__dict__.setdefault("_hydrostatics_cache", {})
-        hs = cache.get(key) if key is not None else None
-        if hs is None:
-            hs = self._hydrostatics(draught, trim, rho, g, integration)
-            if key is not None:
-                if len(cache) >= HYDROSTATICS_CACHE_SIZE:   # a draught search asks for many conditions
-                    cache.clear()
-                cache[key] = hs
+        hs = self._kept("_hydrostatics_cache", key, lambda: self._hydrostatics(draught, trim, rho, g, integration))
         if kg is None:
             return hs
         return dataclasses.replace(hs, kg=kg, gm_t=hs.kmt - kg, gm_l=hs.kml - kg)
@@ -609,6 +637,7 @@ class Hull:
                 keel = min(float(c[:, 1].min()) for c in self.stations[i])
                 wet = [np.array([[0.0, min(keel, h)], [0.0, h]])]
             pieces.append(wet)
+        fractions = [[girth_fractions(w) for w in wet] for wet in pieces]
         total = 0.0
         for i in range(len(self.x) - 1):
             a, b = pieces[i], pieces[i + 1]
@@ -618,18 +647,13 @@ class Hull:
                 # back to girth x spacing
                 total += 0.5 * dx * sum(polyline_length(p) for p in a + b)
                 continue
-            for ca, cb in zip(a, b):
+            for ca, cb, sa, sb in zip(a, b, fractions[i], fractions[i + 1]):
                 # keep both contours' own vertices (corners) among the matched girth fractions
-                u = np.unique(np.concatenate([uniform, girth_fractions(ca), girth_fractions(cb)]))
-                pa, pb = at_girth_fraction(ca, u), at_girth_fraction(cb, u)
-                p0 = np.column_stack([np.zeros(len(u)), pa])
-                p1 = np.column_stack([np.full(len(u), dx), pb])
-                d1 = p1[:-1] - p0[:-1]
-                d2 = p0[1:] - p0[:-1]
-                d3 = p1[1:] - p0[1:]
-                d4 = p1[:-1] - p0[1:]
-                tri1 = np.linalg.norm(np.cross(d1, d2), axis=1)
-                tri2 = np.linalg.norm(np.cross(d3, d4), axis=1)
+                u = np.unique(np.concatenate([uniform, sa, sb]))
+                p0 = np.column_stack([np.zeros(len(u)), np.interp(u, sa, ca[:, 0]), np.interp(u, sa, ca[:, 1])])
+                p1 = np.column_stack([np.full(len(u), dx), np.interp(u, sb, cb[:, 0]), np.interp(u, sb, cb[:, 1])])
+                tri1 = np.linalg.norm(_cross(p1[:-1] - p0[:-1], p0[1:] - p0[:-1]), axis=1)
+                tri2 = np.linalg.norm(_cross(p1[1:] - p0[1:], p1[:-1] - p0[1:]), axis=1)
                 total += 0.5 * float(tri1.sum() + tri2.sum())
         return 2.0 * total
 
