@@ -40,27 +40,27 @@ def _storable(value):
     return value
 
 
-def _split(da: xr.DataArray) -> xr.DataArray:
-    stacked = np.stack([da.values.real, da.values.imag], axis=-1)
-    out = xr.DataArray(stacked, dims=da.dims + (COMPLEX_DIM,), attrs={**da.attrs, COMPLEX_FLAG: COMPLEX_SCHEME})
-    return out
+def _split(var: xr.Variable) -> xr.Variable:
+    stacked = np.stack([var.values.real, var.values.imag], axis=-1)
+    return xr.Variable(var.dims + (COMPLEX_DIM,), stacked, attrs={**var.attrs, COMPLEX_FLAG: COMPLEX_SCHEME})
 
 
 def encode_complex(ds: xr.Dataset) -> xr.Dataset:
     """A copy of ``ds`` with complex variables and coordinates split along a ``complex`` dim."""
+    # (the variables themselves, not ds[name]: each DataArray would be built with all its coordinates)
     out = ds.copy()
     for name in list(out.coords):
-        if np.iscomplexobj(out[name].values):
-            out = out.drop_vars(name).assign_coords({name: _split(out[name])})
+        if np.iscomplexobj(out.variables[name]):
+            out = out.drop_vars(name).assign_coords({name: _split(out.variables[name])})
     # the data variables in one assignment (one by one, each would re-align the dataset)
-    split = {name: _split(out[name]) for name in out.data_vars if np.iscomplexobj(out[name].values)}
+    split = {name: _split(out.variables[name]) for name in out.data_vars if np.iscomplexobj(out.variables[name])}
     if split:
         out = out.assign(split)
-    if any(COMPLEX_DIM in out[v].dims for v in out.variables):
+    if any(COMPLEX_DIM in v.dims for v in out.variables.values()):
         out = out.assign_coords({COMPLEX_DIM: ["re", "im"]})
     out.attrs = {k: _storable(v) for k, v in out.attrs.items()}
-    for name in out.variables:
-        out[name].attrs = {k: _storable(v) for k, v in out[name].attrs.items()}
+    for var in out.variables.values():
+        var.attrs = {k: _storable(v) for k, v in var.attrs.items()}
     return out
 
 

@@ -248,12 +248,15 @@ def _add_limiting_added_mass(ds, stations, x, case, panels) -> None:
     A_inf, A_low = limiting_added_mass(stations, x, integration_weights(x), rho=case.rho, g=case.g, omega_low=low,
                                        panels=panels)
     dims = ("radiating_dof", "influenced_dof")
-    ds["added_mass_infinite_frequency"] = (dims, A_inf.T, {
-        "units": "kg, kg m, kg m^2", "long_name": "zero-speed added mass at infinite frequency (phi = 0 on the free surface)"})
-    ds["added_mass_zero_frequency"] = (dims, A_low.T, {
-        "units": "kg, kg m, kg m^2", "omega": low,
-        "long_name": "zero-speed added mass in the low-frequency limit; NaN where strip theory's 2-D heave added "
-                     "mass diverges (surge, heave, pitch couplings)"})
+    ds.update({      # in one update: each assignment would merge and align the dataset again
+        "added_mass_infinite_frequency": (dims, A_inf.T, {
+            "units": "kg, kg m, kg m^2",
+            "long_name": "zero-speed added mass at infinite frequency (phi = 0 on the free surface)"}),
+        "added_mass_zero_frequency": (dims, A_low.T, {
+            "units": "kg, kg m, kg m^2", "omega": low,
+            "long_name": "zero-speed added mass in the low-frequency limit; NaN where strip theory's 2-D heave "
+                         "added mass diverges (surge, heave, pitch couplings)"}),
+    })
 
 
 def solve_relative(case, motions: xr.Dataset | None = None, points=None, *, waterline_solver=None, panels=None,
