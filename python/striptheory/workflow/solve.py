@@ -10,12 +10,11 @@ the relative motion at the case's points (seakeeping).
 from __future__ import annotations
 
 import warnings
+from typing import TYPE_CHECKING
 
 import numpy as np
 import xarray as xr
 
-from striptheory.appendages.fin_tables import fins_from_tables
-from striptheory.appendages.fins import Fin, fin_terms
 from striptheory.errors import InputError, StripTheoryError
 from striptheory.geometry.hydrostatics import integration_weights
 from striptheory.geometry.limits import check_panels
@@ -24,14 +23,11 @@ from striptheory.hydro.frequency_grid import DEFAULT_TOLERANCE, FrequencyGrids
 from striptheory.hydro.motions import encounter_conditions, solve_motions
 from striptheory.hydro.roll_damping import ikeda_damping_function
 from striptheory.hydro.stations import limiting_added_mass, section_of, section_solver_from_core
-from striptheory.seakeeping.relative_motion import (
-    points_array,
-    relative_motion,
-    sectional_elevations,
-    stations_needed,
-    waterline_solver_from_core,
-)
-from striptheory.seakeeping.spectra import Jonswap
+
+# the fins and the relative motion are imported where a case has them (a case without is the
+# common `run`, which then loads neither)
+if TYPE_CHECKING:
+    from striptheory.appendages.fins import Fin
 
 
 def _roll_damping_options(case, stations, hydrostatics):
@@ -224,6 +220,8 @@ def _add_unresolved(ds, solver) -> None:
 def _crossflow_options(case, stations, x) -> dict:
     """solve_motions' crossflow_drag options from the case's [crossflow_drag] table: its sea
     (hs, tp, gamma) becomes the JONSWAP spectrum at the case's wave frequencies."""
+    from striptheory.seakeeping.spectra import Jonswap
+
     options = dict(case.crossflow_drag)
     sea = options.pop("sea", None)
     if sea is not None:
@@ -234,6 +232,8 @@ def _crossflow_options(case, stations, x) -> dict:
 def case_points_motion_frame(case, points=None) -> dict:
     """{name: (x, y, z)} in the motion frame from hull-frame points (the case's, or ``points`` as
     {name: (x, y, z)} / a list of case.Point), m."""
+    from striptheory.seakeeping.relative_motion import points_array
+
     origin = case.motion_origin()
     if points is None:
         points = case.points
@@ -268,6 +268,13 @@ def solve_relative(case, motions: xr.Dataset | None = None, points=None, *, wate
     radiation, u_dphi_dx). Returns a Dataset over (speed, wave_direction, omega, point) of the
     relative motion per unit wave amplitude (docs/relative-motion.md).
     """
+    from striptheory.seakeeping.relative_motion import (
+        relative_motion,
+        sectional_elevations,
+        stations_needed,
+        waterline_solver_from_core,
+    )
+
     check_panels(panels)
     if motions is None:
         motions = solve(case, panels=panels)
@@ -293,6 +300,8 @@ def solve_relative(case, motions: xr.Dataset | None = None, points=None, *, wate
 def fins_from_case(case) -> list[Fin]:
     """The case's ``[[fins]]`` tables as :class:`Fin` objects (hull-frame ``x`` converted with the
     centre of gravity's x, ``case.rho`` for the added mass); error messages name the case file."""
+    from striptheory.appendages.fin_tables import fins_from_tables
+
     source = str(case.path) if getattr(case, "path", None) else "case"
     return fins_from_tables(case.fins, origin_x=float(case.mass.cog[0]), rho=case.rho, source=source)
 
@@ -301,6 +310,8 @@ def case_fin_terms(case):
     """``(impedance, excitation)`` of the case's fins over (speeds, wave_directions, omega): the
     arrays ``solve_motions(impedance_terms=[...], excitation_terms=[...])`` adds to Z and F
     (equation layout, signed omega_e, per unit wave amplitude). Empty fins give zeros."""
+    from striptheory.appendages.fins import fin_terms
+
     fins = fins_from_case(case)
     terms = fin_terms(
         fins, case.speeds, case.wave_directions, case.omega,
