@@ -169,20 +169,26 @@ def identical_sections(sections: Sequence) -> np.ndarray:
         return tuple(np.asarray(c, dtype=float) for c in (s.contours if isinstance(s, Section) else s))
 
     firsts = np.full(len(sections), -1, dtype=int)
-    seen: list[tuple[int, tuple, float]] = []      # (index, contours, extent) of each distinct section
+    # the distinct sections so far, by their contours' shapes: indices, extents, and per contour
+    # the stacked points, each station checked against all of them in one array operation
+    seen: dict[tuple, tuple[list, list, list]] = {}
     for i, s in enumerate(sections):
         cs = contours_of(s)
         if not cs:
             continue
         extent = max(float(np.abs(c).max()) for c in cs)
-        shapes = [c.shape for c in cs]
-        for j, other, other_extent in seen:
-            if [c.shape for c in other] == shapes and all(
-                    np.abs(a - b).max() <= IDENTICAL_SECTION_TOLERANCE * max(extent, other_extent)
-                    for a, b in zip(cs, other)):
-                firsts[i] = j
-                break
-        else:
-            seen.append((i, cs, extent))
-            firsts[i] = i
+        indices, extents, stacked = seen.setdefault(tuple(c.shape for c in cs), ([], [], [[] for _ in cs]))
+        if indices:
+            tolerance = IDENTICAL_SECTION_TOLERANCE * np.maximum(extent, np.array(extents))
+            same = np.ones(len(indices), dtype=bool)
+            for c, others in zip(cs, stacked):
+                same &= np.abs(np.array(others) - c).reshape(len(others), -1).max(axis=1) <= tolerance
+            if same.any():
+                firsts[i] = indices[int(np.argmax(same))]
+                continue
+        indices.append(i)
+        extents.append(extent)
+        for c, others in zip(cs, stacked):
+            others.append(c)
+        firsts[i] = i
     return firsts
