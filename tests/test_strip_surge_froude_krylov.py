@@ -25,7 +25,8 @@ def test_pressure_integral_of_rectangle_equals_closed_form(k, mu_deg):
 
 @pytest.mark.parametrize("n, k", [(60, 0.5), (60, 7.0), (4, 3.0)])
 def test_default_gauss_order_keeps_the_closed_form_on_fine_and_coarse_polygons(n, k):
-    # 4 points per edge where every edge is short against the wave (k l < 0.1), else 8: both to rounding
+    # the fewest points per edge with (k l)^2n / (2n)! < 1e-12 (3 on the fine polygon in long
+    # waves, 7 on the coarse one): to rounding either way
     b, T, mu = 0.8, 0.5, np.radians(70.0)
     s = np.sin(mu)
     expected = -np.expm1(-k * T) / k * 2.0 * np.sin(k * s * b) / (k * s)
@@ -33,6 +34,24 @@ def test_default_gauss_order_keeps_the_closed_form_on_fine_and_coarse_polygons(n
     np.testing.assert_allclose(q, expected, rtol=1e-12)
     q16, qz16 = strip.section_pressure_integrals([_rectangle_half(b, T, n)], np.array(k), mu, nodes=16)
     np.testing.assert_allclose(qz, qz16, rtol=1e-12)
+
+
+@pytest.mark.parametrize("name", ["wigley1", "s175", "catamaran", "seed002_swath"])
+def test_default_gauss_order_equals_sixteen_points_on_the_shipped_hulls_stations(name):
+    # the rule takes its edge length from the edges that add anything (not the waterline closure,
+    # dz = 0, nor the centreline, y = 0): every station, waves down to lambda = B / 2
+    import striptheory as st
+
+    case = st.Case.read(f"hulls/{name}/case.toml")
+    stations = [s for s in case.hull.underwater_sections(case.draught) if s.contours]
+    beam = max(max(np.abs(c[:, 0]).max() for c in s.contours) for s in stations)
+    k = np.repeat(np.geomspace(1e-3, 4.0 * np.pi / beam, 12), 4)
+    mu = np.tile(np.radians([180.0, 150.0, 90.0, 20.0]), 12)
+    for s in stations[::3]:
+        got = strip.section_pressure_integrals(s.contours, k, mu)
+        reference = strip.section_pressure_integrals(s.contours, k, mu, nodes=16)
+        for a, b in zip(got, reference):
+            np.testing.assert_allclose(a, b, rtol=0, atol=1e-12 * np.abs(b).max())
 
 
 def test_pressure_integral_of_off_centre_semicircle_demihull_equals_area_quadrature():

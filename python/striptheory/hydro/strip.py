@@ -284,6 +284,17 @@ def section_pressure_integral(contours, wave_number, heading_rad, *, nodes=None,
     return qz if moment else q
 
 
+def edge_rule_points(kl: float, error: float = 1e-12) -> int:
+    """The fewest Gauss-Legendre points n (3 to 16) per edge of length l with (k l)^2n / (2n)! below
+    ``error``: the rule's error for e^{kz} sin(k s y) along a straight edge, relative."""
+    term = 1.0
+    for n in range(1, 17):
+        term *= kl * kl / ((2 * n - 1) * (2 * n))          # (k l)^2n / (2n)!
+        if n >= 3 and term < error:
+            return n
+    return 16
+
+
 def section_pressure_integrals(contours, wave_number, heading_rad, *, nodes=None):
     """(Q, Qz): Q = int_A e^{k z} cos(k y sin mu) dA over the whole (mirrored) section area (m^2)
     and Qz = int_A z e^{k z} cos(k y sin mu) dA (m^3), the lever of the x-pressure forces for the
@@ -297,8 +308,8 @@ def section_pressure_integrals(contours, wave_number, heading_rad, *, nodes=None
     By Green's theorem int_A dG/dy dA = closed-contour int G dz with G = e^{kz} sin(k s y)/(k s),
     s = sin mu (G -> y e^{kz} as k s -> 0). The closing segments on the waterline (dz = 0) and on the
     centreline (G = 0) add nothing. Gauss-Legendre with ``nodes`` points per polygon edge; by
-    default 4 where every edge is short against the shortest wave (k l < 0.1: the n-point rule's
-    error, about (k l)^2n / (2n)!, is below 1e-12 there), else 8.
+    default the fewest (3 to 16) whose error, about (k l)^2n / (2n)! for the longest edge l that adds
+    anything and the shortest wave, is below 1e-12 (``edge_rule_points``).
     """
     k = np.asarray(wave_number, dtype=float)
     s = np.sin(np.asarray(heading_rad, dtype=float))
@@ -314,10 +325,15 @@ def section_pressure_integrals(contours, wave_number, heading_rad, *, nodes=None
             c = np.vstack([c, [0.0, 0.0]])
         closed = np.vstack([c, c[:1]])
         p0, p1 = closed[:-1], closed[1:]
-        n = nodes or (4 if k_max * np.hypot(*(p1 - p0).T).max() < 0.1 else 8)
+        signed_area = 0.5 * np.sum(p0[:, 0] * p1[:, 1] - p1[:, 0] * p0[:, 1])
+        # the edges that add anything: not level (dz = 0: the waterline closure) nor on the centreline
+        adds = (p0[:, 1] != p1[:, 1]) & ((p0[:, 0] != 0.0) | (p1[:, 0] != 0.0))
+        p0, p1 = p0[adds], p1[adds]
+        if not p0.shape[0]:
+            continue
+        n = nodes or edge_rule_points(k_max * np.hypot(*(p1 - p0).T).max())
         t, wq = gauss_legendre(n)
         t, wq = 0.5 * (t + 1.0), 0.5 * wq
-        signed_area = 0.5 * np.sum(p0[:, 0] * p1[:, 1] - p1[:, 0] * p0[:, 1])
         y = p0[:, None, 0] + t[None, :] * (p1[:, None, 0] - p0[:, None, 0])  # (edge, node)
         z = p0[:, None, 1] + t[None, :] * (p1[:, None, 1] - p0[:, None, 1])
         dz = (p1[:, 1] - p0[:, 1])[:, None] * wq[None, :]
