@@ -8,7 +8,7 @@ use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use strip_core::thin_ship::{self, CentreplaneGrid, ThinShipError};
-use strip_core::geometry::ContourKind;
+use strip_core::geometry::{ContourKind, Panels, SectionGeometry};
 use strip_core::{
     factor_solve_only, prepare_sections, prepare_sections_with, solve_many, solve_radiation_grid, CoreError, FrequencyResult,
     InfiniteFrequencyResult, PanelOptions, Quadrature, SectionSolver, StationGrid, Wave, MAX_BODY_PANELS,
@@ -550,8 +550,9 @@ fn section_panels<'py>(
     remove_irregular: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let c = read_contours(py, 0, &contours)?;
-    let solver = SectionSolver::new(&c, options(panels, remove_irregular, false)).map_err(|e| to_py_err(py, e))?;
-    let pan = solver.panels();
+    // the geometry and its panels only: the influence matrices a solver would build are not needed
+    let geometry = SectionGeometry::new(&c).map_err(|e| to_py_err(py, e))?;
+    let pan = &Panels::new(&geometry, options(panels, remove_irregular, false)).map_err(|e| to_py_err(py, e))?;
     let mut a = Array2::<f64>::zeros((pan.body.len(), 4));
     for (k, p) in pan.body.iter().enumerate() {
         a[(k, 0)] = p.a[0];
@@ -566,9 +567,10 @@ fn section_panels<'py>(
         l[(k, 2)] = p.b[0];
         l[(k, 3)] = p.b[1];
     }
-    let wl: Vec<f64> = solver.waterline_points().iter().map(|p| p[0]).collect();
+    // the port waterline points then their mirrors (as a solver's waterline_points)
+    let wl: Vec<f64> = pan.waterline.iter().map(|p| p[0]).chain(pan.waterline.iter().map(|p| -p[0])).collect();
     let kinds = PyList::empty(py);
-    for c in &solver.geometry().contours {
+    for c in &geometry.contours {
         kinds.append(match c.kind {
             ContourKind::CentreHalf => "centre_half",
             ContourKind::Demihull => "demihull",
@@ -579,7 +581,7 @@ fn section_panels<'py>(
     let d = PyDict::new(py);
     d.set_item("waterline_y", Array1::from(wl).into_pyarray(py))?;
     d.set_item("contour_kind", kinds)?;
-    d.set_item("reference_breadth", solver.geometry().reference_breadth())?;
+    d.set_item("reference_breadth", geometry.reference_breadth())?;
     d.set_item("body", a.into_pyarray(py))?;
     d.set_item("lid", l.into_pyarray(py))?;
     Ok(d)

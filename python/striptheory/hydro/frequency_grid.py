@@ -109,10 +109,16 @@ def stencil_weights(xn: np.ndarray, x: np.ndarray) -> np.ndarray:
 def _numerators(dx: np.ndarray) -> np.ndarray:
     """prod over n != m of dx_n (..., p) for every m: prefix times suffix products (no division,
     so exact zeros at the nodes stay exact)."""
-    ones = np.ones(dx.shape[:-1] + (1,))
-    before = np.cumprod(np.concatenate([ones, dx[..., :-1]], axis=-1), axis=-1)
-    after = np.cumprod(np.concatenate([ones, dx[..., :0:-1]], axis=-1), axis=-1)[..., ::-1]
-    return before * after
+    # over the (few) points in the outer loop: numpy's cumprod along a short last axis is slow;
+    # the same products in the same order
+    d = np.moveaxis(dx, -1, 0)
+    p = d.shape[0]
+    before, after = np.empty_like(d), np.empty_like(d)
+    before[0] = after[p - 1] = 1.0
+    for m in range(1, p):
+        before[m] = before[m - 1] * d[m - 1]
+        after[p - 1 - m] = after[p - m] * d[p - m]
+    return np.moveaxis(before * after, 0, -1)
 
 
 def _denominators(xn: np.ndarray) -> np.ndarray:
@@ -205,9 +211,9 @@ def haskind_products(potential: np.ndarray, V: np.ndarray) -> np.ndarray:
     """G (n, 3, m) = sum_port psi_j V_class(j) for potentials (n, 3, nq) and V (2, m, nq)."""
     n, _, nq = potential.shape
     out = np.empty((n, 3, V.shape[1]), dtype=complex)
-    for j in range(3):
-        cls = 0 if MODE_SIGN[j] > 0 else 1
-        out[:, j, :] = np.ascontiguousarray(potential[:, j, :]) @ V[cls].T
+    out[:, 1, :] = np.ascontiguousarray(potential[:, 1, :]) @ V[0].T          # heave: the symmetric class
+    # sway and roll, the antisymmetric class, in one product
+    out[:, 0::2, :] = (potential[:, 0::2, :].reshape(2 * n, nq) @ V[1].T).reshape(n, 2, -1)
     return out
 
 
@@ -521,9 +527,11 @@ class FrequencyGrids:
                 continue
             xe, we = np.minimum(x_eval[here], top), wave[here]
             band_waves = waves
-            columns, inverse = np.unique(we, return_inverse=True)
-            if columns.size < waves.k.size // 2:      # a band few combinations reach (the top band): their waves
-                we, band_waves = inverse, waves.subset(columns)
+            present = np.zeros(waves.k.size, dtype=bool)
+            present[we] = True
+            if present.sum() < waves.k.size // 2:     # a band few combinations reach (the top band): their waves
+                columns = np.flatnonzero(present)
+                we, band_waves = np.searchsorted(columns, we), waves.subset(columns)
             G_nodes = grid.forces_at_nodes(band_waves, self.g)                         # (n, 3, m)
             idx, lw = lagrange_weights(x, xe)
             ab[here] = np.einsum("km,kmpij->kpji", lw, grid.coefficients[idx])
