@@ -486,9 +486,12 @@ class FrequencyGrids:
             self.build(cond.omega_eval, _probe_waves(cond.wave_number, mu))
         S, D, W = cond.shape
         n_st = len(self.sections)
-        out = dict(added_mass=np.zeros((S, D, W, n_st, 3, 3)), radiation_damping=np.zeros((S, D, W, n_st, 3, 3)),
-                   froude_krylov_force=np.zeros((S, D, W, n_st, 3), dtype=complex),
-                   diffraction_force_haskind=np.zeros((S, D, W, n_st, 3), dtype=complex))
+        # station-major storage (each station's values one block: written and copied whole), handed
+        # out as (S, D, W, station, ...) views
+        by_station = dict(added_mass=np.zeros((n_st, S, D, W, 3, 3)), radiation_damping=np.zeros((n_st, S, D, W, 3, 3)),
+                          froude_krylov_force=np.zeros((n_st, S, D, W, 3), dtype=complex),
+                          diffraction_force_haskind=np.zeros((n_st, S, D, W, 3), dtype=complex))
+        out = {name: np.moveaxis(values, 0, 3) for name, values in by_station.items()}
         wave = np.broadcast_to(waves.index[None], (S, D, W))
         x_eval = np.log(cond.omega_eval**2)
         # the distinct waves are real waves (k, mu'), mu' with the same sin mu: the forces at them
@@ -498,8 +501,8 @@ class FrequencyGrids:
                 continue
             first = bands[0].index
             if first != s:                    # an identical section's grid: its values
-                for name in out:
-                    out[name][:, :, :, s] = out[name][:, :, :, first]
+                for values in by_station.values():
+                    values[s] = values[first]
                 continue
             # first: it builds the first band's wave matrices with the Froude-Krylov part, which
             # the Haskind products then reuse
