@@ -189,12 +189,19 @@ def positive_frequency_forces(sectional: dict, cond: Conditions, diffraction: st
     if names[diffraction] not in sectional:
         raise InputError(f"diffraction = {diffraction!r}: this section solver gives only "
                          f"{sorted(k for k in sectional if k.startswith('diffraction'))}")
-    neg = cond.negative[..., None, None]
-    fk = np.where(neg, np.conj(sectional["froude_krylov_force"]), sectional["froude_krylov_force"])
+    neg = cond.negative
+
+    def mapped(values, change):
+        """``values`` (S, D, W, ...) with ``change`` applied where omega_e < 0 (a copy, its layout kept)."""
+        out = np.copy(values)
+        out[neg] = change(out[neg])
+        return out
+
+    fk = mapped(sectional["froude_krylov_force"], np.conj)
     h = sectional[names[diffraction]]
     h_other = sectional.get(names[other])   # the check by the other method, where the solver has it
-    return (fk, np.where(neg, -_MIRROR * h, h),
-            None if h_other is None else np.where(neg, -_MIRROR * h_other, h_other))
+    mirror = lambda v: -_MIRROR * v  # noqa: E731
+    return fk, mapped(h, mirror), None if h_other is None else mapped(h_other, mirror)
 
 
 def strip_integration(x, weights, sectional: dict, cond: Conditions, *, diffraction: str, contours, rho: float,
