@@ -182,3 +182,20 @@ def test_limiting_added_mass_on_the_grids_kept_panellings_equals_fresh_solves():
         inf_fresh, low_fresh = sectional_limiting_added_mass([s.contours for s in stations], rho=RHO, g=G,
                                                              omega_low=low)
         assert np.abs(inf).max() > 0 and np.array_equal(inf, inf_fresh) and np.array_equal(at_low, low_fresh)
+
+
+def test_leave_one_out_errors_are_those_of_interpolating_each_node_from_its_nearest_others():
+    # against numpy's polynomial fit through the STENCIL nearest other nodes (in index; a tie to the
+    # lower side), every inner node of uneven grids; zero for a polynomial the stencil reproduces
+    rng = np.random.default_rng(3)
+    for n in (fg.STENCIL + 1, fg.STENCIL + 2, 15, 40):
+        x = np.cumsum(rng.uniform(0.2, 1.0, n))
+        v = np.sin(x) + 0.1 * x**2
+        got = fg.leave_one_out_errors(x, v)
+        assert got[0] == got[-1] == 0.0
+        for i in range(1, n - 1):
+            order = sorted((j for j in range(n) if j != i), key=lambda j: (abs(j - i), j > i))[:fg.STENCIL]
+            fit = np.polynomial.Polynomial.fit(x[order], v[order], fg.STENCIL - 1)
+            assert got[i] == pytest.approx(abs(fit(x[i]) - v[i]), rel=1e-6, abs=1e-12)
+        exact = fg.leave_one_out_errors(x, np.polyval(rng.normal(size=fg.STENCIL), x))
+        assert np.abs(exact).max() < 1e-9 * np.abs(np.polyval(np.ones(fg.STENCIL), x)).max()

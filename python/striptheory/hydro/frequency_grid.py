@@ -134,9 +134,11 @@ def leave_one_out_errors(x: np.ndarray, *values: np.ndarray):
     array for one input, a list for several: the stencils are found once)."""
     n = x.size
     inner = np.arange(1, n - 1)
-    near = np.argsort(np.abs(np.arange(n)[None, :] - inner[:, None]) + 0.1 * (np.arange(n)[None, :] > inner[:, None]),
-                      axis=1, kind="stable")
-    others = np.sort(near[:, 1:STENCIL + 1], axis=1)            # the nearest, the node itself left out
+    # the STENCIL nearest other nodes (ties to the lower side): the window of STENCIL + 1 nodes
+    # centred on the node, shifted inside the grid at its ends, without the node itself
+    start = np.clip(inner - STENCIL // 2, 0, n - STENCIL - 1)
+    window = start[:, None] + np.arange(STENCIL + 1)
+    others = window[window != inner[:, None]].reshape(inner.size, STENCIL)
     w = stencil_weights(x[others], x[inner])                    # (n - 2, STENCIL)
     out = []
     for v in values:
