@@ -11,7 +11,7 @@
 //!     ... -- --save-baseline main     (then --baseline main to compare)
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use strip_core::geometry::PanelOptions;
+use strip_core::geometry::{PanelOptions, Panels, SectionGeometry};
 use strip_core::solver::{factor_solve_only, SectionSolver};
 use std::time::Duration;
 
@@ -84,6 +84,11 @@ fn bench(c: &mut Criterion) {
             })
         });
         group.bench_function("node_solve", |b| b.iter_custom(|iters| per_node(iters, &om, |w| drop(black_box(solver.solve(w, &[], RHO, G).expect("solves"))))));
+        // a station's set-up, once per band of a frequency grid: the panels, then the solver
+        // (both panellings' Rankine influence and the kernel's per-panelling logarithms)
+        let geometry = SectionGeometry::new(&[wigley_midship(20)]).expect("valid section");
+        group.bench_function("set_up_panels", |b| b.iter(|| black_box(Panels::new(&geometry, opts).expect("panels"))));
+        group.bench_function("set_up_solver", |b| b.iter(|| black_box(SectionSolver::from_geometry(&geometry, opts).expect("solver"))));
         group.finish();
     }
 }
