@@ -148,6 +148,13 @@ def test_kept_solver_answers_each_call_as_a_fresh_solve_radiation_grids():
     with pytest.raises(Exception, match="one array per station") as err:
         kept.solve(calls[0][:3], RHO, G)
     assert type(err.value).__name__ == "InputError"
+    # a refused call names the station and value, and leaves the kept solver as it was
+    with pytest.raises(Exception, match=r"station 1: omega = -1: expected a finite number > 0") as err:
+        kept.solve([np.array([1.0]), np.array([-1.0]), np.array([]), np.array([])], RHO, G)
+    assert type(err.value).__name__ == "InputError"
+    om = [np.array([0.7]), np.array([2.0]), np.array([]), np.array([4.678])]
+    same([f for f, o in zip(_core.solve_radiation_grids(sections, om, RHO, G, panels), om) if o.size],
+         [g for g in kept.solve(om, RHO, G) if g is not None])
 
 
 def test_legacy_solve_sections_reports_panels_used_and_refines_only_in_the_validated_range():
