@@ -679,6 +679,11 @@ fn make_panel(nodes: &[[f64; 2]], ia: usize, ib: usize) -> Panel {
 }
 
 impl Panels {
+    /// The port waterline points, then their starboard mirrors.
+    pub fn waterline_points(&self) -> Vec<[f64; 2]> {
+        self.waterline.iter().copied().chain(self.waterline.iter().map(|p| [-p[0], p[1]])).collect()
+    }
+
     pub fn new(geom: &SectionGeometry, opts: PanelOptions) -> Result<Self, CoreError> {
         Self::with_refinement(geom, opts, false)
     }

@@ -97,7 +97,7 @@ pub fn rankine_from_nodes(a: &NodeView, b: &NodeView) -> (f64, [f64; 2]) {
         s.copysign(eta)
     };
     // prim(v) = v ln r(v) - v + |eta| atan2(v, |eta|); the atan2 difference is |subtended|
-    let potential = 0.5 * (u1 * a.ln_r2 - u2 * b.ln_r2) - l + if eta == 0.0 { 0.0 } else { eta.abs() * subtended.abs() };
+    let potential = 0.5 * (u1 * a.ln_r2 - u2 * b.ln_r2) - l + eta.abs() * subtended.abs();
     let gt = 0.5 * (a.ln_r2 - b.ln_r2);
     (potential, [gt * t[0] + subtended * m[0], gt * t[1] + subtended * m[1]])
 }

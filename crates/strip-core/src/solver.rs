@@ -322,9 +322,7 @@ impl CloseFit {
     }
     /// Waterline points: port ones then their starboard mirrors, (y, z).
     pub fn waterline_points(&self) -> Vec<[f64; 2]> {
-        let mut v = self.panels.waterline.clone();
-        v.extend(self.panels.waterline.iter().map(|p| mirror(*p)));
-        v
+        self.panels.waterline_points()
     }
 
     /// Mode normals (n_y, n_z, y n_z - z n_y) at the port body midpoints.
@@ -810,11 +808,17 @@ struct EnergyMismatch {
     tolerance: f64,
 }
 
+/// S_j of the energy checks' floor ENERGY_FLOOR w S_j: the diagonal added masses, roll's at
+/// least size^2 times sway's (a roll added mass can vanish where its damping does not).
+fn energy_scales(r: &RadiationResult, size: f64) -> [f64; 3] {
+    let a = &r.added_mass;
+    [a[0][0].abs(), a[1][1].abs(), a[2][2].abs().max(size * size * a[0][0].abs())]
+}
+
 /// The first diagonal damping that disagrees with its energy flux or is negative (see
 /// `ENERGY_RELATIVE_TOLERANCE`, `VALIDATED_NU_HALF_BEAM`), if any.
 fn energy_mismatch(r: &RadiationResult, omega: f64, size: f64, strict_sign: bool) -> Option<EnergyMismatch> {
-    let a = &r.added_mass;
-    let scale = [a[0][0].abs(), a[1][1].abs(), a[2][2].abs().max(size * size * a[0][0].abs())];
+    let scale = energy_scales(r, size);
     (0..3).find_map(|j| {
         let (b, flux) = (r.damping[j][j], r.energy_flux[j]);
         let floor = ENERGY_FLOOR * omega * scale[j];
@@ -829,8 +833,7 @@ fn energy_mismatch(r: &RadiationResult, omega: f64, size: f64, strict_sign: bool
 /// exceeds the floor (`ENERGY_FLOOR` w S_j) within `ENERGY_RELATIVE_TOLERANCE` of its flux. What
 /// an N-panel solution must meet to stand in for a failed extrapolation (`SectionSolver::solve`).
 fn balances_its_energy(r: &RadiationResult, omega: f64, size: f64) -> bool {
-    let a = &r.added_mass;
-    let scale = [a[0][0].abs(), a[1][1].abs(), a[2][2].abs().max(size * size * a[0][0].abs())];
+    let scale = energy_scales(r, size);
     (0..3).all(|j| {
         let (b, flux) = (r.damping[j][j], r.energy_flux[j]);
         let big = b.abs().max(flux);
@@ -843,8 +846,7 @@ fn balances_its_energy(r: &RadiationResult, omega: f64, size: f64) -> bool {
 /// the relative disagreement beyond the energy check's floor, at most
 /// `ENERGY_RELATIVE_TOLERANCE` where the check passes (its sign rule aside).
 fn relative_energy_mismatch(r: &RadiationResult, omega: f64, size: f64) -> f64 {
-    let a = &r.added_mass;
-    let scale = [a[0][0].abs(), a[1][1].abs(), a[2][2].abs().max(size * size * a[0][0].abs())];
+    let scale = energy_scales(r, size);
     (0..3)
         .map(|j| {
             let (b, flux) = (r.damping[j][j], r.energy_flux[j]);

@@ -1010,18 +1010,25 @@ mod tests {
         (wave_kernel_quad_known_impl::<true>(t, u, e, lnz, iq, ln_nu), [a[0], a[1], b[0], b[1]])
     }
 
+    /// n points of Re <= 0 (the imaginary axis included), moduli log-spaced over [r_min, r_max],
+    /// moduli and angles in scattered order so neighbours differ in region.
+    fn scattered_left_half_plane(n: usize, r_min: f64, r_max: f64) -> Vec<C64> {
+        let last = (n - 1) as f64;
+        (0..n)
+            .map(|i| {
+                let r = (r_min.ln() + (r_max / r_min).ln() * ((i * 37) % n) as f64 / last).exp();
+                C64::from_polar(r, std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * ((i * 101) % n) as f64 / last)
+            })
+            .map(|z| C64::new(z.re.min(0.0), z.im))
+            .collect()
+    }
+
     #[test]
     fn kernel_with_known_logarithm_matches_the_general_one_and_quads_are_bitwise_pairs() {
         // u = nu Z across every region, ln(-Z') and the column from Z, and ln nu: the same kernel
         // to rounding; four at once bitwise two pairs.
         let nu = 2.7;
-        let zs: Vec<C64> = (0..400)
-            .map(|i| {
-                let r = (0.01f64.ln() + (30.0f64 / 0.01).ln() * ((i * 37) % 400) as f64 / 399.0).exp();
-                C64::from_polar(r, std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * ((i * 101) % 400) as f64 / 399.0)
-            })
-            .map(|z| C64::new(z.re.min(0.0), z.im))
-            .collect();
+        let zs = scattered_left_half_plane(400, 0.01, 30.0);
         let t = table();
         for z in &zs {
             let u = z * nu;
@@ -1048,13 +1055,7 @@ mod tests {
     #[test]
     fn paired_kernel_evaluation_is_bitwise_the_single_one() {
         // Pairs across every region (series, table, asymptotic, the real axis, mixed pairs).
-        let pts: Vec<C64> = (0..300)
-            .map(|i| {
-                let r = (0.05f64.ln() + (80.0f64 / 0.05).ln() * ((i * 37) % 300) as f64 / 299.0).exp();
-                C64::from_polar(r, std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * ((i * 101) % 300) as f64 / 299.0)
-            })
-            .map(|u| C64::new(u.re.min(0.0), u.im))
-            .collect();
+        let pts = scattered_left_half_plane(300, 0.05, 80.0);
         let same = |a: WaveKernel, b: WaveKernel| a.f == b.f && a.f0 == b.f0;
         for w in pts.windows(2) {
             let u = [w[0], w[1]];

@@ -319,11 +319,17 @@ fn solve_radiation_grids<'py>(
     max_panels: usize,
     parallel: bool,
 ) -> PyResult<Bound<'py, PyList>> {
-    if omegas.len() != sections.len() {
-        return Err(input_error(py, format!("{} frequency arrays for {} stations: expected one array per station", omegas.len(), sections.len())));
-    }
+    // before the sections are prepared: a miscounted call fails at once
+    check_one_per_station(py, omegas.len(), sections.len())?;
     let solver = RadiationGridSolver::new(py, sections, panels, remove_irregular, richardson, max_panels, parallel)?;
     solver.solve_grids(py, omegas, rho, g, parallel, false)
+}
+
+fn check_one_per_station(py: Python<'_>, n_arrays: usize, n_stations: usize) -> PyResult<()> {
+    if n_arrays != n_stations {
+        return Err(input_error(py, format!("{n_arrays} frequency arrays for {n_stations} stations: expected one array per station")));
+    }
+    Ok(())
 }
 
 /// Sections prepared once for many radiation-grid solves: `solve_radiation_grids` in steps.
@@ -351,10 +357,7 @@ impl RadiationGridSolver {
         parallel: bool,
         skip_empty: bool,
     ) -> PyResult<Bound<'py, PyList>> {
-        let ns = self.solvers.len();
-        if omegas.len() != ns {
-            return Err(input_error(py, format!("{} frequency arrays for {ns} stations: expected one array per station", omegas.len())));
-        }
+        check_one_per_station(py, omegas.len(), self.solvers.len())?;
         let om: Vec<Vec<f64>> = omegas.iter().map(|a| a.as_array().to_vec()).collect();
         let out = py.detach(|| solve_radiation_grid(&self.solvers, &om, rho, g, parallel)).map_err(|e| to_py_err(py, e))?;
         let list = PyList::empty(py);
@@ -567,8 +570,7 @@ fn section_panels<'py>(
         l[(k, 2)] = p.b[0];
         l[(k, 3)] = p.b[1];
     }
-    // the port waterline points then their mirrors (as a solver's waterline_points)
-    let wl: Vec<f64> = pan.waterline.iter().map(|p| p[0]).chain(pan.waterline.iter().map(|p| -p[0])).collect();
+    let wl: Vec<f64> = pan.waterline_points().iter().map(|p| p[0]).collect();
     let kinds = PyList::empty(py);
     for c in &geometry.contours {
         kinds.append(match c.kind {
