@@ -616,34 +616,32 @@ def _solve_with_roll_damping(Z, F, w_e, U, M, A, C, options, omega):
     def spread(values):
         return np.broadcast_to(values[..., None], w_e.shape)
 
+    def damping_at(eta):
+        """B44_eq of the response ``eta``: at the roll amplitude of regular waves of amplitude
+        zeta_a, or on the irregular sea's roll statistics."""
+        if spectrum is None:
+            roll_amplitude = np.abs(eta[..., 3]) * wave_amplitude
+            roll_velocity_term = 8.0 / (3.0 * np.pi) * w_e * roll_amplitude
+        else:
+            power = np.abs(eta[..., 3]) ** 2 * spectrum
+            sigma_phi = np.sqrt(np.trapezoid(power, omega, axis=-1))
+            sigma_v = np.sqrt(np.trapezoid(w_e**2 * power, omega, axis=-1))
+            roll_amplitude = spread(2.0 * sigma_phi)
+            roll_velocity_term = spread(np.sqrt(8.0 / np.pi) * sigma_v)
+        if method == "quadratic":
+            return base + roll_velocity_term * B2
+        return base + np.asarray(func(omega_e=w_e, speed=U, roll_amplitude=roll_amplitude), dtype=float)
+
     b44 = base
     eta = solve(b44)
     iterations = int(options.get("iterations", 40))
     if nonlinear and spectrum is None:
-        def damping_at(eta):
-            roll_amplitude = np.abs(eta[..., 3]) * wave_amplitude
-            if method == "quadratic":
-                return base + 8.0 / (3.0 * np.pi) * w_e * roll_amplitude * B2
-            return base + np.asarray(func(omega_e=w_e, speed=U, roll_amplitude=roll_amplitude), dtype=float)
-
         found = _bracketed_roll_damping(base, damping_at(eta), solve, damping_at, iterations)
         if found is not None:
             return found
     if nonlinear:
         for _ in range(iterations):
-            if spectrum is None:
-                roll_amplitude = np.abs(eta[..., 3]) * wave_amplitude
-                roll_velocity_term = 8.0 / (3.0 * np.pi) * w_e * roll_amplitude
-            else:
-                power = np.abs(eta[..., 3]) ** 2 * spectrum
-                sigma_phi = np.sqrt(np.trapezoid(power, omega, axis=-1))
-                sigma_v = np.sqrt(np.trapezoid(w_e**2 * power, omega, axis=-1))
-                roll_amplitude = spread(2.0 * sigma_phi)
-                roll_velocity_term = spread(np.sqrt(8.0 / np.pi) * sigma_v)
-            if method == "quadratic":
-                new = base + roll_velocity_term * B2
-            else:
-                new = base + np.asarray(func(omega_e=w_e, speed=U, roll_amplitude=roll_amplitude), dtype=float)
+            new = damping_at(eta)
             converged = np.allclose(new, b44, rtol=1e-8, atol=0.0)
             b44 = 0.5 * (b44 + new)  # relaxation: the fixed point can oscillate at resonance
             eta = solve(b44)
