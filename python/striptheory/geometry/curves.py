@@ -121,8 +121,9 @@ def girth_fractions(contour):
     return s / s[-1] if s[-1] > 0 else np.linspace(0, 1, len(s))
 
 
-def at_girth_fraction(contour, u):
-    s = girth_fractions(contour)
+def at_girth_fraction(contour, u, fractions=None):
+    """The points of ``contour`` at girth fractions ``u`` (``fractions``: its girth_fractions, when known)."""
+    s = girth_fractions(contour) if fractions is None else fractions
     return np.column_stack([np.interp(u, s, contour[:, 0]), np.interp(u, s, contour[:, 1])])
 
 

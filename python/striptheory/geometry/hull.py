@@ -650,8 +650,8 @@ class Hull:
             for ca, cb, sa, sb in zip(a, b, fractions[i], fractions[i + 1]):
                 # keep both contours' own vertices (corners) among the matched girth fractions
                 u = np.unique(np.concatenate([uniform, sa, sb]))
-                p0 = np.column_stack([np.zeros(len(u)), np.interp(u, sa, ca[:, 0]), np.interp(u, sa, ca[:, 1])])
-                p1 = np.column_stack([np.full(len(u), dx), np.interp(u, sb, cb[:, 0]), np.interp(u, sb, cb[:, 1])])
+                p0 = np.column_stack([np.zeros(len(u)), at_girth_fraction(ca, u, sa)])
+                p1 = np.column_stack([np.full(len(u), dx), at_girth_fraction(cb, u, sb)])
                 tri1 = np.linalg.norm(_cross(p1[:-1] - p0[:-1], p0[1:] - p0[:-1]), axis=1)
                 tri2 = np.linalg.norm(_cross(p1[1:] - p0[1:], p1[:-1] - p0[1:]), axis=1)
                 total += 0.5 * float(tri1.sum() + tri2.sum())

@@ -41,7 +41,6 @@ def _frequencies(omega) -> np.ndarray:
     return np.ascontiguousarray(w)
 
 
-
 def _panels_arg(panels):
     if panels is None:
         return None
